@@ -1,0 +1,59 @@
+# SPM #3 of Bernitsas & Papoulias (1986), "Stability of single point mooring systems",
+# Applied Ocean Research 8(1):49-58: barge without propeller on a nylon hawser (Table 1 case 3).
+# Data: Table 3 (prime system), rope constants eqs. (48)-(50); items marked RECONSTRUCTED
+# are not printed in the paper but were recovered by reproducing its Tables 1-2
+# (shared/data/bernitsas1986/model_equations.md, section 5).
+name: bernitsas1986-spm3
+description: Barge, nylon rope, no propeller (Bernitsas & Papoulias 1986, SPM 3)
+source: Bernitsas & Papoulias 1986, Tables 1-3 and eqs. (48)-(57)
+water_density_kgpm3: 1025.0
+vessel:
+  name: barge
+  length_m: 58.3875            # 191.56 ft (Table 3)
+  fairlead_x_m: 29.4857        # xp/L = 0.505 (Table 3)
+  manoeuvring:
+    normalisation: bernitsas1986
+    reference_speed_mps: 1.2861111   # Uc = 2.5 kn, the speed of the prime system
+    mass: 0.017                      # m/(rho/2 L^3), Table 3
+    yaw_inertia: 0.00188             # (Izz - N_rdot)/(rho/2 L^5), Table 3 gives the sum only
+    added_mass:
+      X_udot: -0.00136
+      Y_vdot: -0.01383
+      Y_rdot: 0.0
+      N_vdot: 0.0
+      N_rdot: 0.0                    # included in yaw_inertia above
+    hull:
+      X:
+        u|u|: -0.001387   # RECONSTRUCTED resistance X = -R' u|u|, R' from Table 1 case 3 and Table 2
+        vv: -0.00081      # RECONSTRUCTED X_vv (eq. 30 and App. B carry it; value fitted to Table 1)
+        vr: -0.017        # RECONSTRUCTED X_vr = -m: the tables carry no m v r term in surge
+      Y:
+        v: -0.01153
+        r: 0.00238
+        vvv: -0.3005
+        vvr: 0.01931      # printed Y_vvr (medium confidence)
+        vrr: -0.045       # low confidence; no effect on Tables 1-2
+        rrr: 0.0
+      N:
+        v: -0.007285
+        r: -0.00128
+        vvv: -0.009669
+        vvr: -0.0111      # medium confidence
+        vrr: 0.01025      # low confidence; no effect on Tables 1-2
+        rrr: 0.0
+hawser:
+  law: power
+  working_length_m: 58.3875      # lw/L = 1.0 (Table 3)
+  breaking_strength_N: 3027571.0 # Sb = 680 625 lbf, nylon wetted (eq. 50)
+  p: 9.78                        # eq. (48)
+  q: 1.93                        # eq. (49)
+terminal: {x_m: 0.0, y_m: 0.0}
+current:
+  speed_kn: 2.5
+  direction_deg: 180.0           # along -x: the terminal is upstream of the vessel
+simulation:
+  t_end_s: 3405.0                # 75 L/Uc (57 min), the span of the paper's figures
+  initial:                       # released at rest near the unstable symmetric critical point
+    from_equilibrium: 1
+    dy_m: 5.0
+    dpsi_deg: 5.0

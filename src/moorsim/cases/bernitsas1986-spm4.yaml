@@ -1,0 +1,69 @@
+# SPM #4 of Bernitsas & Papoulias (1986), "Stability of single point mooring systems",
+# Applied Ocean Research 8(1):49-58: barge with skegs and propeller on a nylon hawser (Table 1 case 4).
+# Data: Table 3 (prime system), rope constants eqs. (48)-(50); items marked RECONSTRUCTED
+# are not printed in the paper but were recovered by reproducing its Tables 1-2
+# (shared/data/bernitsas1986/model_equations.md, section 5).
+name: bernitsas1986-spm4
+description: Barge with skegs, propeller, nylon rope (Bernitsas & Papoulias 1986, SPM 4)
+source: Bernitsas & Papoulias 1986, Tables 1-3 and eqs. (48)-(57)
+water_density_kgpm3: 1025.0
+vessel:
+  name: barge with skegs
+  length_m: 58.3875            # 191.56 ft (Table 3)
+  fairlead_x_m: 29.4857        # xp/L = 0.505 (Table 3)
+  manoeuvring:
+    normalisation: bernitsas1986
+    reference_speed_mps: 1.2861111   # Uc = 2.5 kn, the speed of the prime system
+    mass: 0.017                      # m/(rho/2 L^3), Table 3
+    yaw_inertia: 0.00188             # (Izz - N_rdot)/(rho/2 L^5), Table 3 gives the sum only
+    added_mass:
+      X_udot: -0.00136
+      Y_vdot: -0.01383
+      Y_rdot: 0.0
+      N_vdot: 0.0
+      N_rdot: 0.0                    # included in yaw_inertia above
+    hull:
+      X:
+        u|u|: -0.001942   # RECONSTRUCTED R' = 1.40 x bare barge (text: skegs add 40 % resistance)
+        vv: -0.00081      # RECONSTRUCTED X_vv (eq. 30 and App. B carry it; value fitted to Table 1)
+        vr: -0.017        # RECONSTRUCTED X_vr = -m: the tables carry no m v r term in surge
+      Y:
+        v: -0.0259
+        r: 0.002815
+        vvv: -0.3005
+        vvr: 0.01931      # shared with the bare barge (merged Table 3 cells, medium confidence)
+        vrr: -0.045       # low confidence; no effect on Tables 1-2
+        rrr: 0.0
+      N:
+        v: -0.0026425
+        r: -0.00265
+        vvv: -0.009669
+        vvr: -0.0111      # medium confidence
+        vrr: 0.01025      # low confidence; no effect on Tables 1-2
+        rrr: 0.0
+    propeller:
+      # Table 3: Y0 = 7.46e-5, N0 = -1.509e-5. RECONSTRUCTED: Table 1 leaves Y0 out of the
+      # static sway balance but keeps a1 = N0 - xp Y0 (eq. 40); the propeller is therefore
+      # carried as an effective yaw moment N0 - xp Y0 = -5.2763e-5 and no side force.
+      Y:
+        "0": 0.0
+      N:
+        "0": -5.2763e-5
+hawser:
+  law: power
+  working_length_m: 58.3875      # lw/L = 1.0 (Table 3)
+  breaking_strength_N: 4238599.4 # RECONSTRUCTED 1.40 x Sb (Sb = 3027571 N, eqs. 48-50): Table 1 prints the
+                                 # bare-barge elongation with the skeg tension (T x 1.40), and the
+                                 # Table 2 rope frequency needs that stiffness; see data notes 5.5
+  p: 9.78                        # eq. (48)
+  q: 1.93                        # eq. (49)
+terminal: {x_m: 0.0, y_m: 0.0}
+current:
+  speed_kn: 2.5
+  direction_deg: 180.0           # along -x: the terminal is upstream of the vessel
+simulation:
+  t_end_s: 3405.0                # 75 L/Uc (57 min), the span of the paper's figures
+  initial:                       # released at rest off the single (stable) critical point
+    from_equilibrium: 1
+    dy_m: 5.0
+    dpsi_deg: 5.0

@@ -1,0 +1,1 @@
+"""Input/output: case files and result files."""

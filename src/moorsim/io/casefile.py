@@ -1,0 +1,274 @@
+"""Read case files: YAML -> overrides -> validated schema -> frozen SI model.
+
+Errors name the field, the value and what is allowed, on one line.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import math
+import typing
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ValidationError
+
+from ..conventions import KNOT, PrimeScales
+from ..errors import CaseError
+from ..model import (
+    Current, Drift, ForceExpansion, InitialCondition, ManoeuvringModel, Monomial,
+    PowerLawHawser, SimulationSettings, SPMCase, TabulatedHawser, Terminal, Vessel, Wind,
+    parse_key,
+)
+from .schema import CaseSpec, ExpansionSpec, ManoeuvringSpec
+
+BUNDLED_PACKAGE = "moorsim.cases"
+
+
+# -- finding and reading ----------------------------------------------------------------
+def bundled_cases() -> dict[str, str]:
+    """Names of the bundled cases and their one-line descriptions."""
+    out = {}
+    for entry in sorted(resources.files(BUNDLED_PACKAGE).iterdir(), key=lambda p: p.name):
+        if entry.name.endswith(".yaml"):
+            data = yaml.safe_load(entry.read_text()) or {}
+            out[entry.name[:-5]] = str(data.get("description", "")).strip().splitlines()[0:1]
+    return {k: (v[0] if v else "") for k, v in out.items()}
+
+
+def case_text(name_or_path: str) -> str:
+    """YAML text of a bundled case name or a case file path."""
+    path = Path(name_or_path)
+    if path.suffix in (".yaml", ".yml") or path.exists():
+        if not path.is_file():
+            raise CaseError(f"case file {name_or_path!r} not found")
+        return path.read_text()
+    entry = resources.files(BUNDLED_PACKAGE) / f"{name_or_path}.yaml"
+    if not entry.is_file():
+        names = ", ".join(bundled_cases())
+        raise CaseError(f"unknown case {name_or_path!r}; bundled cases: {names} "
+                        "(or give the path of a .yaml case file)")
+    return entry.read_text()
+
+
+def read_raw(name_or_path: str) -> dict[str, Any]:
+    """The case file as a plain mapping, before validation."""
+    try:
+        data = yaml.safe_load(case_text(name_or_path))
+    except yaml.YAMLError as err:
+        raise CaseError(f"case {name_or_path!r} is not valid YAML: "
+                        f"{str(err).splitlines()[0]}") from None
+    if not isinstance(data, dict):
+        raise CaseError(f"case {name_or_path!r} must be a YAML mapping of fields")
+    return data
+
+
+# -- overrides --------------------------------------------------------------------------
+def _submodels(annotation) -> list[type[BaseModel]]:
+    args = typing.get_args(annotation)
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    found = []
+    for arg in args:
+        found += _submodels(arg)
+    return found
+
+
+def _is_mapping(annotation) -> bool:
+    origin = typing.get_origin(annotation)
+    return origin is dict or any(_is_mapping(a) for a in typing.get_args(annotation))
+
+
+def _check_path(keys: list[str], dotted: str) -> None:
+    models: list[type[BaseModel]] = [CaseSpec]
+    for depth, key in enumerate(keys):
+        fields = {name: f for m in models for name, f in m.model_fields.items()}
+        if key not in fields:
+            where = ".".join(keys[:depth]) or "the case"
+            raise CaseError(f"--set {dotted}: {where} has no field {key!r}; allowed: "
+                            f"{', '.join(sorted(fields))}")
+        annotation = fields[key].annotation
+        if _is_mapping(annotation) and depth == len(keys) - 2:
+            return  # a key of a coefficient mapping; checked when validated
+        models = _submodels(annotation)
+        if not models and depth < len(keys) - 1:
+            raise CaseError(f"--set {dotted}: {'.'.join(keys[:depth + 1])} is a value, "
+                            "not a group of fields")
+
+
+def apply_overrides(raw: dict[str, Any], overrides: list[str] | None) -> dict[str, Any]:
+    """A copy of ``raw`` with ``dotted.key=value`` overrides applied (values parsed as YAML)."""
+    data = copy.deepcopy(raw)
+    for item in overrides or []:
+        if "=" not in item:
+            raise CaseError(f"--set {item!r}: expected dotted.key=value")
+        dotted, text = item.split("=", 1)
+        keys = [k.strip() for k in dotted.strip().split(".")]
+        if not all(keys):
+            raise CaseError(f"--set {item!r}: empty key in {dotted!r}")
+        _check_path(keys, dotted)
+        node = data
+        for key in keys[:-1]:
+            if not isinstance(node.get(key), dict):
+                node[key] = {}
+            node = node[key]
+        try:
+            node[keys[-1]] = yaml.safe_load(text)
+        except yaml.YAMLError:
+            raise CaseError(f"--set {dotted}: value {text!r} is not a valid value") from None
+    return data
+
+
+# -- validation -------------------------------------------------------------------------
+def _format_error(err: ValidationError, source: str) -> str:
+    e = err.errors()[0]
+    loc = ".".join(str(p) for p in e["loc"] if not str(p).startswith(("power", "table")))
+    kind, value = e["type"], e.get("input")
+    if kind == "extra_forbidden":
+        parent = loc.rsplit(".", 1)[0] if "." in loc else ""
+        return f"{source}: unknown field {loc!r}; allowed fields{_allowed(parent)}"
+    if kind == "missing":
+        return f"{source}: missing required field {loc!r}"
+    if kind in ("float_parsing", "float_type", "int_parsing", "int_type") and isinstance(
+            value, str):
+        return (f"{source}: field {loc!r} has value {value!r}, which is not a plain number; "
+                "units belong in the key suffix (_m, _mps, _kn, _deg, _N ...), values are "
+                "numbers in that unit")
+    msg = e["msg"].removeprefix("Value error, ")
+    where = f"field {loc!r}" if loc else "case"
+    shown = "" if isinstance(value, dict) else f" has value {value!r}:"
+    return f"{source}: {where}{shown} {msg}".replace(": :", ":")
+
+
+def _allowed(parent: str) -> str:
+    models: list[type[BaseModel]] = [CaseSpec]
+    for key in [k for k in parent.split(".") if k]:
+        fields = {n: f for m in models for n, f in m.model_fields.items()}
+        if key not in fields:
+            return ""
+        models = _submodels(fields[key].annotation)
+    names = sorted({n for m in models for n in m.model_fields})
+    where = f" of {parent!r}" if parent else ""
+    return f"{where}: {', '.join(names)}" if names else ""
+
+
+def validate(raw: dict[str, Any], source: str = "case") -> CaseSpec:
+    """Validate a raw mapping into a :class:`CaseSpec`; one-line :class:`CaseError`."""
+    try:
+        return CaseSpec.model_validate(raw)
+    except ValidationError as err:
+        raise CaseError(_format_error(err, source)) from None
+
+
+def case_hash(spec: CaseSpec) -> str:
+    """SHA-256 (first 16 hex digits) of the canonical JSON of a validated case."""
+    text = json.dumps(spec.model_dump(mode="json"), sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+# -- conversion to the SI model ---------------------------------------------------------
+def _angle(deg: float | None, rad: float | None) -> float:
+    return math.radians(deg) if deg is not None else float(rad or 0.0)
+
+
+def _speed(mps: float | None, kn: float | None) -> float:
+    return float(mps) if mps is not None else float(kn) * KNOT
+
+
+def _expansion(terms: dict[str, float], scales: PrimeScales | None, moment: bool,
+               field: str) -> ForceExpansion:
+    out = []
+    for key, value in terms.items():
+        powers = parse_key(key, f"{field}.{key}")
+        mono = Monomial(powers, float(value))
+        if scales is not None:
+            mono = Monomial(powers, float(value) * scales.coefficient(
+                mono.n_velocity, mono.n_yaw_rate, moment))
+        out.append(mono)
+    return ForceExpansion(tuple(out))
+
+
+def _manoeuvring(spec: ManoeuvringSpec, length: float, rho: float) -> ManoeuvringModel:
+    scales = (PrimeScales(length, spec.reference_speed_mps, rho)
+              if spec.normalisation == "bernitsas1986" else None)
+
+    def s(p: int) -> float:
+        return 1.0 if scales is None else scales.mass(p)
+
+    prop = spec.propeller or ExpansionSpec()
+    field = "vessel.manoeuvring"
+    am = spec.added_mass
+    return ManoeuvringModel(
+        mass_kg=spec.mass * s(3), yaw_inertia_kgm2=spec.yaw_inertia * s(5),
+        X_udot=am.X_udot * s(3), Y_vdot=am.Y_vdot * s(3), Y_rdot=am.Y_rdot * s(4),
+        N_vdot=am.N_vdot * s(4), N_rdot=am.N_rdot * s(5),
+        X=_expansion(spec.hull.X, scales, False, f"{field}.hull.X"),
+        Y=_expansion(spec.hull.Y, scales, False, f"{field}.hull.Y"),
+        N=_expansion(spec.hull.N, scales, True, f"{field}.hull.N"),
+        propeller_X=_expansion(prop.X, scales, False, f"{field}.propeller.X"),
+        propeller_Y=_expansion(prop.Y, scales, False, f"{field}.propeller.Y"),
+        propeller_N=_expansion(prop.N, scales, True, f"{field}.propeller.N"),
+    )
+
+
+def _initial(spec) -> InitialCondition:
+    if spec is None:
+        return InitialCondition(from_equilibrium=1)
+    psi = None if spec.psi_deg is None and spec.psi_rad is None else _angle(
+        spec.psi_deg, spec.psi_rad)
+    return InitialCondition(
+        x_m=spec.x_m, y_m=spec.y_m, psi_rad=psi, from_equilibrium=spec.from_equilibrium,
+        dx_m=spec.dx_m, dy_m=spec.dy_m, dpsi_rad=math.radians(spec.dpsi_deg),
+        u_mps=spec.u_mps, v_mps=spec.v_mps, r_radps=spec.r_radps)
+
+
+def to_model(spec: CaseSpec) -> SPMCase:
+    """Convert a validated case to the frozen SI model."""
+    v, h = spec.vessel, spec.hawser
+    rho = spec.water_density_kgpm3
+    vessel = Vessel(v.name, v.length_m, _manoeuvring(v.manoeuvring, v.length_m, rho),
+                    v.fairlead_x_m, v.fairlead_y_m, math.radians(v.rudder_deg))
+    if h.law == "power":
+        hawser = PowerLawHawser(h.working_length_m, h.breaking_strength_N, h.p, h.q)
+    else:
+        hawser = TabulatedHawser(h.working_length_m, tuple(h.strain), tuple(h.tension_N),
+                                 h.breaking_strength_N)
+    c = spec.current
+    wind = drift = None
+    if spec.wind is not None:
+        w, k = spec.wind, spec.wind.coefficients
+        wind = Wind(_speed(w.speed_mps, w.speed_kn), _angle(w.direction_deg, w.direction_rad),
+                    w.transverse_area_m2, w.lateral_area_m2,
+                    tuple(math.radians(a) for a in k.attack_deg), tuple(k.cx), tuple(k.cy),
+                    tuple(k.cz), w.air_density_kgpm3)
+    if spec.drift is not None:
+        d = spec.drift
+        drift = Drift(d.force_N, _angle(d.direction_deg, d.direction_rad), d.moment_Nm)
+    sim = spec.simulation
+    return SPMCase(
+        name=spec.name, vessel=vessel, hawser=hawser,
+        current=Current(_speed(c.speed_mps, c.speed_kn), _angle(c.direction_deg,
+                                                                 c.direction_rad)),
+        terminal=Terminal(spec.terminal.x_m, spec.terminal.y_m), wind=wind, drift=drift,
+        water_density_kgpm3=rho, description=spec.description,
+        simulation=SimulationSettings(sim.t_end_s, _initial(sim.initial), sim.tension_limit_N,
+                                      sim.rtol, sim.output_step_s),
+    )
+
+
+def load_spec(name_or_path: str, overrides: list[str] | None = None) -> CaseSpec:
+    """Read, override and validate a case; returns the schema object."""
+    return validate(apply_overrides(read_raw(name_or_path), overrides), f"case {name_or_path}")
+
+
+def load_case(name_or_path: str, overrides: list[str] | None = None) -> SPMCase:
+    """Read, override, validate and convert a case (bundled name or path) to the SI model."""
+    spec = load_spec(name_or_path, overrides)
+    if spec.current.speed_mps == 0 or spec.current.speed_kn == 0:
+        raise CaseError(f"case {name_or_path}: field 'current' speed is 0; the SPM analyses "
+                        "scale by the current speed, give a speed > 0")
+    return to_model(spec)

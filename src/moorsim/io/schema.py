@@ -1,0 +1,236 @@
+"""Case-file schema (pydantic): every field with its unit; SI keys, ``_deg``/``_kn`` only
+where the key says so. Converted to the frozen SI model by :mod:`moorsim.io.casefile`."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+Positive = Annotated[float, Field(gt=0)]
+NonNegative = Annotated[float, Field(ge=0)]
+
+
+class Strict(BaseModel):
+    """Base: unknown keys are errors, instances are frozen."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+def _one_of(obj: BaseModel, names: tuple[str, ...], required: bool = True) -> None:
+    given = [n for n in names if getattr(obj, n) is not None]
+    if len(given) > 1:
+        raise ValueError(f"give only one of {', '.join(names)} (got {', '.join(given)})")
+    if required and not given:
+        raise ValueError(f"one of {', '.join(names)} is required")
+
+
+class AddedMassSpec(Strict):
+    """Acceleration derivatives: kg, kg m, kg m^2 (normalisation si) or prime values
+    X_udot/(rho/2 L^3), Y_rdot/(rho/2 L^4), N_rdot/(rho/2 L^5) (normalisation bernitsas1986)."""
+
+    X_udot: float = Field(0.0, description="surge added-mass derivative [kg | rho/2 L^3]")
+    Y_vdot: float = Field(0.0, description="sway added-mass derivative [kg | rho/2 L^3]")
+    Y_rdot: float = Field(0.0, description="sway-yaw coupling derivative [kg m | rho/2 L^4]")
+    N_vdot: float = Field(0.0, description="yaw-sway coupling derivative [kg m | rho/2 L^4]")
+    N_rdot: float = Field(0.0, description="yaw added-inertia derivative [kg m^2 | rho/2 L^5]")
+
+
+class ExpansionSpec(Strict):
+    """Taylor coefficients keyed by monomial (``v``, ``vvr``, ``u|u|``, ``0``): SI
+    [N or N m per unit of the monomial] or prime values of the declared normalisation."""
+
+    X: dict[str, float] = Field(default_factory=dict, description="surge force terms")
+    Y: dict[str, float] = Field(default_factory=dict, description="sway force terms")
+    N: dict[str, float] = Field(default_factory=dict, description="yaw moment terms")
+
+
+class ManoeuvringSpec(Strict):
+    """Slow-motion manoeuvring model of the hull (eqs. 54-57 of Bernitsas & Papoulias)."""
+
+    normalisation: Literal["si", "bernitsas1986"] = Field(
+        description="'si': dimensional values; 'bernitsas1986': prime system of that paper "
+                    "(lengths L, velocities U, forces rho/2 L^2 U^2)")
+    reference_speed_mps: Positive | None = Field(
+        None, description="speed U of the prime system [m/s]; required for bernitsas1986")
+    mass: Positive = Field(description="vessel mass [kg | rho/2 L^3]")
+    yaw_inertia: Positive = Field(description="yaw moment of inertia about the CG "
+                                              "[kg m^2 | rho/2 L^5]")
+    added_mass: AddedMassSpec = Field(default_factory=AddedMassSpec)
+    hull: ExpansionSpec = Field(default_factory=ExpansionSpec,
+                                description="hull terms of X, Y, N in relative u, v, r, d")
+    propeller: ExpansionSpec | None = Field(
+        None, description="propeller-dependent terms (index 0 of the paper); omit for none")
+
+    @model_validator(mode="after")
+    def _reference_speed(self) -> ManoeuvringSpec:
+        if self.normalisation == "bernitsas1986" and self.reference_speed_mps is None:
+            raise ValueError("reference_speed_mps is required when normalisation is "
+                             "bernitsas1986")
+        return self
+
+
+class VesselSpec(Strict):
+    """The moored vessel."""
+
+    name: str = Field("vessel", description="label")
+    length_m: Positive = Field(description="length L [m] (scale of the prime system)")
+    fairlead_x_m: float = Field(description="fairlead ahead of the CG, body x [m]")
+    fairlead_y_m: float = Field(0.0, description="fairlead to port of the CG, body y [m]")
+    rudder_deg: float = Field(0.0, ge=-45, le=45, description="fixed rudder angle [deg]")
+    manoeuvring: ManoeuvringSpec
+
+
+class PowerLawSpec(Strict):
+    """Synthetic rope ``T = Sb p eps^q`` (eqs. 15-17), slack for eps <= 0."""
+
+    law: Literal["power"]
+    working_length_m: Positive = Field(description="unstretched working length lw [m]")
+    breaking_strength_N: Positive = Field(description="average breaking strength Sb [N]")
+    p: Positive = Field(description="empirical constant p [-]")
+    q: Annotated[float, Field(ge=1)] = Field(description="empirical exponent q [-] (>= 1)")
+
+
+class TableSpec(Strict):
+    """Tabulated load-elongation curve, monotone cubic between points."""
+
+    law: Literal["table"]
+    working_length_m: Positive = Field(description="unstretched working length lw [m]")
+    strain: list[NonNegative] = Field(description="strain points (l - lw)/lw [-], from 0")
+    tension_N: list[NonNegative] = Field(description="tension at each strain point [N]")
+    breaking_strength_N: Positive | None = Field(None, description="breaking strength [N]")
+
+    @model_validator(mode="after")
+    def _curve(self) -> TableSpec:
+        if len(self.strain) != len(self.tension_N) or len(self.strain) < 2:
+            raise ValueError("strain and tension_N need the same length, at least 2 points")
+        if self.strain[0] != 0.0 or self.tension_N[0] != 0.0:
+            raise ValueError("the curve must start at strain 0, tension 0")
+        if any(b <= a for a, b in zip(self.strain, self.strain[1:], strict=False)) or any(
+                b <= a for a, b in zip(self.tension_N, self.tension_N[1:], strict=False)):
+            raise ValueError("strain and tension_N must both increase strictly")
+        return self
+
+
+class TerminalSpec(Strict):
+    """Fixed mooring terminal in earth axes."""
+
+    x_m: float = Field(0.0, description="earth x [m]")
+    y_m: float = Field(0.0, description="earth y [m]")
+
+
+class CurrentSpec(Strict):
+    """Uniform current; direction it flows towards, counter-clockwise from earth x."""
+
+    speed_mps: NonNegative | None = Field(None, description="speed [m/s]")
+    speed_kn: NonNegative | None = Field(None, description="speed [kn]")
+    direction_deg: float | None = Field(None, description="direction towards [deg]")
+    direction_rad: float | None = Field(None, description="direction towards [rad]")
+
+    @model_validator(mode="after")
+    def _units(self) -> CurrentSpec:
+        _one_of(self, ("speed_mps", "speed_kn"))
+        _one_of(self, ("direction_deg", "direction_rad"))
+        return self
+
+
+class WindCoefficientsSpec(Strict):
+    """Wind coefficients against the angle of attack (wind from, CCW from the bow)."""
+
+    attack_deg: list[float] = Field(description="angle of attack [deg], 0 = head wind")
+    cx: list[float] = Field(description="C_X [-] on the transverse area")
+    cy: list[float] = Field(description="C_Y [-] on the lateral area")
+    cz: list[float] = Field(description="C_Z [-] on lateral area times L")
+
+    @model_validator(mode="after")
+    def _lengths(self) -> WindCoefficientsSpec:
+        if not len(self.attack_deg) == len(self.cx) == len(self.cy) == len(self.cz) >= 2:
+            raise ValueError("attack_deg, cx, cy, cz need the same length (at least 2)")
+        return self
+
+
+class WindSpec(Strict):
+    """Steady wind, eqs. (18)-(20); direction it blows towards."""
+
+    speed_mps: NonNegative | None = Field(None, description="wind speed [m/s]")
+    speed_kn: NonNegative | None = Field(None, description="wind speed [kn]")
+    direction_deg: float | None = Field(None, description="direction towards [deg]")
+    direction_rad: float | None = Field(None, description="direction towards [rad]")
+    air_density_kgpm3: Positive = Field(1.225, description="air density [kg/m^3]")
+    transverse_area_m2: Positive = Field(description="transverse projected area A_T [m^2]")
+    lateral_area_m2: Positive = Field(description="lateral projected area A_L [m^2]")
+    coefficients: WindCoefficientsSpec
+
+    @model_validator(mode="after")
+    def _units(self) -> WindSpec:
+        _one_of(self, ("speed_mps", "speed_kn"))
+        _one_of(self, ("direction_deg", "direction_rad"))
+        return self
+
+
+class DriftSpec(Strict):
+    """Steady mean wave drift force (earth frame) and yaw moment."""
+
+    force_N: NonNegative = Field(description="magnitude [N]")
+    direction_deg: float | None = Field(None, description="direction towards [deg]")
+    direction_rad: float | None = Field(None, description="direction towards [rad]")
+    moment_Nm: float = Field(0.0, description="yaw moment about the CG [N m]")
+
+    @model_validator(mode="after")
+    def _units(self) -> DriftSpec:
+        _one_of(self, ("direction_deg", "direction_rad"))
+        return self
+
+
+class InitialSpec(Strict):
+    """Initial condition: absolute, or offsets from equilibrium ``from_equilibrium``."""
+
+    from_equilibrium: Annotated[int, Field(ge=1)] | None = Field(
+        None, description="start from equilibrium number k (1-based) plus offsets")
+    x_m: float | None = Field(None, description="CG earth x [m]")
+    y_m: float | None = Field(None, description="CG earth y [m]")
+    psi_deg: float | None = Field(None, description="heading [deg]")
+    psi_rad: float | None = Field(None, description="heading [rad]")
+    dx_m: float = Field(0.0, description="offset of x from the equilibrium [m]")
+    dy_m: float = Field(0.0, description="offset of y from the equilibrium [m]")
+    dpsi_deg: float = Field(0.0, description="offset of the heading [deg]")
+    u_mps: float | None = Field(None, description="surge velocity relative to water [m/s]; "
+                                                  "omitted: at rest over ground")
+    v_mps: float | None = Field(None, description="sway velocity relative to water [m/s]")
+    r_radps: float = Field(0.0, description="yaw rate [rad/s]")
+
+    @model_validator(mode="after")
+    def _complete(self) -> InitialSpec:
+        _one_of(self, ("psi_deg", "psi_rad"), required=False)
+        absolute = (self.x_m, self.y_m)
+        if self.from_equilibrium is None and any(v is None for v in absolute):
+            raise ValueError("give x_m and y_m (and psi_deg), or from_equilibrium")
+        return self
+
+
+class SimulationSpec(Strict):
+    """Defaults of ``moorsim simulate`` for this case."""
+
+    t_end_s: Positive = Field(3600.0, description="end time [s]")
+    output_step_s: Positive | None = Field(None, description="output interval [s]; "
+                                           "default L/(20 Uc)")
+    tension_limit_N: Positive | None = Field(None, description="tension event level [N]")
+    rtol: Annotated[float, Field(gt=0, lt=1e-2)] = Field(1e-8, description="relative "
+                                                          "tolerance of the integrator [-]")
+    initial: InitialSpec | None = Field(None, description="initial condition")
+
+
+class CaseSpec(Strict):
+    """A single point mooring case file."""
+
+    name: str = Field(description="case name")
+    description: str = Field("", description="what the case is")
+    source: str = Field("", description="where the data come from")
+    water_density_kgpm3: Positive = Field(1025.0, description="sea water density [kg/m^3]")
+    vessel: VesselSpec
+    hawser: Annotated[PowerLawSpec | TableSpec, Field(discriminator="law")]
+    terminal: TerminalSpec = Field(default_factory=TerminalSpec)
+    current: CurrentSpec
+    wind: WindSpec | None = None
+    drift: DriftSpec | None = None
+    simulation: SimulationSpec = Field(default_factory=SimulationSpec)

@@ -1,0 +1,1 @@
+"""Pure force functions of (state, parameters), SI."""
