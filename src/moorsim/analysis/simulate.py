@@ -115,9 +115,10 @@ def integrate(system: SPMSystem, y0: np.ndarray, t_end: float, dt: float, rtol: 
         if b <= ts[-1] + 1e-9 * t_end:
             continue
         grid = np.arange(ts[-1] + dt, b + 0.5 * dt, dt)
-        grid = grid[grid <= b + 1e-9 * t_end]
-        sol = solve_ivp(system.rhs, (ts[-1], b), ys[-1], method="DOP853", t_eval=grid,
-                        rtol=rtol, atol=atol, events=events)
+        grid = grid[grid <= b]
+        with np.errstate(over="ignore", invalid="ignore"):  # rejected trial steps
+            sol = solve_ivp(system.rhs, (ts[-1], b), ys[-1], method="DOP853", t_eval=grid,
+                            rtol=rtol, atol=atol, events=events)
         if sol.status == -1 or not np.all(np.isfinite(sol.y)):
             raise SimulationError(f"integration failed at t = {sol.t[-1] if sol.t.size else a:.6g}"
                                   f" s: {sol.message}; try a smaller rtol or check the case")

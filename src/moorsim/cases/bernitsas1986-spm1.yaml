@@ -61,7 +61,6 @@ current:
   direction_deg: 180.0           # along -x: the terminal is upstream of the vessel
 simulation:
   t_end_s: 3405.0                # 75 L/Uc (57 min), the span of the paper's figures
-  initial:                       # released at rest near the unstable 1st critical point
-    from_equilibrium: 1
-    dy_m: 5.0
-    dpsi_deg: 5.0
+  initial:                       # released at rest from the unstable 1st critical point,
+    from_equilibrium: 1          # heading turned 3 deg: attracted by the 2nd (Fig. 2)
+    dpsi_deg: 3.0

@@ -62,8 +62,8 @@ current:
   speed_kn: 2.5
   direction_deg: 180.0           # along -x: the terminal is upstream of the vessel
 simulation:
-  t_end_s: 3405.0                # 75 L/Uc (57 min), the span of the paper's figures
-  initial:                       # released at rest off the single (stable) critical point
-    from_equilibrium: 1
-    dy_m: 5.0
-    dpsi_deg: 5.0
+  t_end_s: 6810.0                # 150 L/Uc: the galloping of Figs. 8-9 needs time to settle
+  initial:                       # released at rest on the current axis, line at its
+    x_m: -88.5                   # working length plus 1 %, heading along the current
+    y_m: 0.0
+    psi_deg: 0.0

@@ -59,8 +59,9 @@ current:
   speed_kn: 2.5
   direction_deg: 180.0           # along -x: the terminal is upstream of the vessel
 simulation:
-  t_end_s: 18953.0               # 75 L/Uc (5 h 16 min), the span of the paper's figures
-  initial:
-    from_equilibrium: 1
-    dy_m: 16.0
-    dpsi_deg: 2.0
+  t_end_s: 75810.0               # 300 L/Uc: the paper shows 75 (5 h 16 min) of the approach to the
+                                 # limit cycle (Figs. 10-12); 300 lets the verdict see it settle
+  initial:                       # released at rest on the current axis, heading along it
+    x_m: -211.0
+    y_m: 0.0
+    psi_deg: 0.0

@@ -215,7 +215,7 @@ def _manoeuvring(spec: ManoeuvringSpec, length: float, rho: float) -> Manoeuvrin
     )
 
 
-def _initial(spec) -> InitialCondition:
+def initial_condition(spec) -> InitialCondition:
     if spec is None:
         return InitialCondition(from_equilibrium=1)
     psi = None if spec.psi_deg is None and spec.psi_rad is None else _angle(
@@ -255,7 +255,7 @@ def to_model(spec: CaseSpec) -> SPMCase:
                                                                  c.direction_rad)),
         terminal=Terminal(spec.terminal.x_m, spec.terminal.y_m), wind=wind, drift=drift,
         water_density_kgpm3=rho, description=spec.description,
-        simulation=SimulationSettings(sim.t_end_s, _initial(sim.initial), sim.tension_limit_N,
+        simulation=SimulationSettings(sim.t_end_s, initial_condition(sim.initial), sim.tension_limit_N,
                                       sim.rtol, sim.output_step_s),
     )
 

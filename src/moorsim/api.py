@@ -1,0 +1,56 @@
+"""Library entry points that tie case files, systems and analyses together."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+from pydantic import ValidationError
+
+from .errors import CaseError
+from .io import casefile
+from .io.schema import InitialSpec
+from .model import SPMCase
+from .system import SPMSystem, assemble
+
+
+@dataclass(frozen=True)
+class Loaded:
+    """A validated case, its SI model, its assembled system and its hash."""
+
+    case: SPMCase
+    system: SPMSystem
+    case_hash: str
+
+
+def load(name_or_path: str, overrides: list[str] | None = None) -> Loaded:
+    """Read a case by bundled name or path, apply ``--set`` overrides, assemble it."""
+    spec = casefile.load_spec(name_or_path, overrides)
+    case = casefile.load_case(name_or_path, overrides)
+    return Loaded(case, assemble(case), casefile.case_hash(spec))
+
+
+def parse_initial(text: str):
+    """An initial condition from ``key=value,key=value`` (keys of ``simulation.initial``)."""
+    fields = {}
+    for item in filter(None, (s.strip() for s in text.split(","))):
+        if "=" not in item:
+            raise CaseError(f"--initial {text!r}: expected key=value pairs separated by ','")
+        key, value = item.split("=", 1)
+        fields[key.strip()] = yaml.safe_load(value)
+    try:
+        spec = InitialSpec.model_validate(fields)
+    except ValidationError as err:
+        e = err.errors()[0]
+        loc = ".".join(map(str, e["loc"]))
+        allowed = ", ".join(InitialSpec.model_fields)
+        what = f"field {loc!r}: " if loc else ""
+        raise CaseError(f"--initial: {what}{e['msg'].removeprefix('Value error, ')} "
+                        f"(allowed keys: {allowed})") from None
+    return casefile.initial_condition(spec)
+
+
+def default_output(case_name: str, analysis: str, out_dir: str | Path = "out") -> Path:
+    """Default result path ``out/<case>_<analysis>.nc``."""
+    return Path(out_dir) / f"{Path(case_name).stem}_{analysis}.nc"

@@ -1,0 +1,187 @@
+"""Command-line interface: thin parsing around the library; errors as one line, exit 2."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+import yaml
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from . import api
+from .errors import MoorsimError
+from .io import casefile
+from .io.results import read_dataset, write_dataset
+from .results.records import equilibrium_records
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+                  help="moorsim: statics, stability and dynamics of moored vessels.")
+out = Console(width=None if sys.stdout.isatty() else 200)
+err = Console(stderr=True)
+
+CaseArg = Annotated[str, typer.Argument(help="bundled case name (see 'moorsim cases') "
+                                             "or path to a YAML case file")]
+SetOpt = Annotated[list[str] | None, typer.Option(
+    "--set", help="override a case field: dotted.key=value (repeatable)")]
+
+
+def _fmt(x: float, digits: int = 4) -> str:
+    return f"{x:.{digits}f}"
+
+
+@app.command()
+def cases(show: Annotated[str | None, typer.Option(help="print this case as YAML")] = None
+          ) -> None:
+    """List the bundled cases, or print one."""
+    if show:
+        out.print(casefile.case_text(show), markup=False, highlight=False, end="")
+        return
+    table = Table(title="bundled cases")
+    table.add_column("name")
+    table.add_column("description")
+    for name, desc in casefile.bundled_cases().items():
+        table.add_row(name, desc)
+    out.print(table)
+
+
+def _equilibria_table(ds, title: str, with_stability: bool) -> Table:
+    table = Table(title=title)
+    for col in ("#", "x/L", "y/L", "psi [rad]", "l/L", "T'", "T [kN]"):
+        table.add_column(col, justify="right")
+    if with_stability:
+        table.add_column("type")
+        table.add_column("unstable", justify="right")
+        table.add_column("eigenvalues (Uc/L)")
+    for rec in equilibrium_records(ds):
+        row = [str(rec["index"]), _fmt(rec["x_L"]), _fmt(rec["y_L"]), _fmt(rec["psi_rad"]),
+               _fmt(rec["line_length_L"]), f"{rec['tension_nd']:.5f}",
+               f"{rec['tension_N'] / 1e3:.1f}"]
+        if with_stability:
+            lam = ", ".join(f"{a:.4f}{b:+.4f}i" if b else f"{a:.4f}"
+                            for a, b in rec["eigenvalues_nd"] if b >= 0)
+            row += [rec["type"], str(rec["unstable_count"]), lam]
+        table.add_row(*row)
+    return table
+
+
+@app.command()
+def equilibria(case: CaseArg, set_: SetOpt = None,
+               format: Annotated[str, typer.Option(help="table or json")] = "table",
+               output: Annotated[Path | None, typer.Option("-o", "--output",
+                                                           help="write NetCDF")] = None) -> None:
+    """Every equilibrium of the case, found without guesses."""
+    from .analysis.equilibria import equilibria as run
+
+    loaded = api.load(case, set_)
+    ds = run(loaded.system, case_hash=loaded.case_hash)
+    _emit(ds, loaded.case.name, format, output, with_stability=False)
+
+
+@app.command()
+def stability(case: CaseArg, set_: SetOpt = None,
+              format: Annotated[str, typer.Option(help="table or json")] = "table",
+              output: Annotated[Path | None, typer.Option("-o", "--output",
+                                                          help="write NetCDF")] = None) -> None:
+    """Equilibria with eigenvalues, natural periods, damping and classification."""
+    from .analysis.stability import stability as run
+
+    loaded = api.load(case, set_)
+    ds = run(loaded.system, case_hash=loaded.case_hash)
+    _emit(ds, loaded.case.name, format, output, with_stability=True)
+
+
+def _emit(ds, name: str, format: str, output: Path | None, with_stability: bool) -> None:
+    if format not in ("table", "json"):
+        raise MoorsimError(f"--format {format!r} is not allowed; use table or json")
+    if output is not None:
+        write_dataset(ds, output)
+    if format == "json":
+        doc = {"case": name, "length_m": ds.attrs["length_m"],
+               "current_speed_mps": ds.attrs["current_speed_mps"],
+               "time_scale_s": ds.attrs["time_scale_s"],
+               "equilibria": equilibrium_records(ds)}
+        sys.stdout.write(json.dumps(doc, indent=2) + "\n")
+        return
+    out.print(_equilibria_table(ds, f"{name}: equilibria", with_stability))
+
+
+@app.command()
+def simulate(case: CaseArg, set_: SetOpt = None,
+             t_end: Annotated[float | None, typer.Option(help="end time [s]")] = None,
+             t_end_nd: Annotated[float | None, typer.Option(
+                 help="end time in units of L/Uc")] = None,
+             initial: Annotated[str | None, typer.Option(
+                 help="initial condition, e.g. 'x_m=-88.5,y_m=0,psi_deg=5' or "
+                      "'from_equilibrium=1,dpsi_deg=3'")] = None,
+             output: Annotated[Path | None, typer.Option("-o", "--output",
+                                                         help="write NetCDF")] = None,
+             plot: Annotated[bool, typer.Option(help="also write PNG plots")] = False) -> None:
+    """Time simulation with error control, events and a verdict on the long-run behaviour."""
+    from .analysis.simulate import simulate as run
+
+    loaded = api.load(case, set_)
+    init = api.parse_initial(initial) if initial else None
+    if t_end_nd is not None:
+        t_end = t_end_nd * loaded.system.length_m / loaded.case.current.speed_mps
+    path = output or api.default_output(loaded.case.name, "simulation")
+    ckpt = path.with_name(path.name + ".checkpoint.npz")
+    ds = _with_progress(lambda cb: run(loaded.system, t_end_s=t_end, initial=init,
+                                       progress=cb, checkpoint=ckpt,
+                                       case_hash=loaded.case_hash), loaded.case.name)
+    write_dataset(ds, path)
+    out.print(f"[bold]{loaded.case.name}[/]: {ds.attrs['verdict_message']}")
+    out.print(f"wrote {path}")
+    if plot:
+        from .plot import plot_dataset
+
+        for png in plot_dataset(ds, path):
+            out.print(f"wrote {png}")
+
+
+def _with_progress(job, label: str):
+    with Progress(TextColumn("{task.description}"), BarColumn(),
+                  TextColumn("{task.percentage:>5.1f}%"), TimeElapsedColumn(),
+                  console=err, transient=True) as bar:
+        task = bar.add_task(f"simulating {label}", total=1.0)
+        return job(lambda frac: bar.update(task, completed=frac))
+
+
+@app.command()
+def plot(result: Annotated[Path, typer.Argument(help="a moorsim NetCDF result file")],
+         output: Annotated[Path | None, typer.Option(
+             "-o", "--output", help="PNG path prefix (default: next to the result)")] = None
+         ) -> None:
+    """Plot a result file: time series and trajectory of a simulation."""
+    from .plot import plot_dataset
+
+    ds = read_dataset(result)
+    for png in plot_dataset(ds, output or result):
+        out.print(f"wrote {png}")
+
+
+@app.command()
+def demo(out_dir: Annotated[Path, typer.Option("--out", help="output folder")] = Path("out")
+         ) -> None:
+    """The main job: stability of the six Bernitsas & Papoulias cases and the simulations
+    that show the paper's behaviours, as NetCDF, PNG and a summary in OUT."""
+    from .demo import run_demo
+
+    run_demo(out_dir, out, _with_progress)
+
+
+def main() -> None:
+    """Console entry point: user errors print one line and exit 2."""
+    try:
+        app()
+    except MoorsimError as e:
+        sys.stderr.write(f"error: {' '.join(str(e).split())}\n")
+        sys.exit(2)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

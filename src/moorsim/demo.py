@@ -1,0 +1,84 @@
+"""The main job: the stability study and simulations of Bernitsas & Papoulias (1986).
+
+For each of the six bundled SPM cases: all equilibria with eigenvalues and classification
+(the paper's Tables 1-2), a simulation from the case's initial condition showing the
+behaviour the paper reports, NetCDF results and PNG plots, and ``summary.md``.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from rich.console import Console
+from rich.table import Table
+
+from . import api
+from .analysis.simulate import simulate
+from .analysis.stability import stability
+from .io.results import write_dataset
+from .plot import plot_dataset
+from .results.records import equilibrium_records
+
+CASES = tuple(f"bernitsas1986-spm{n}" for n in range(1, 7))
+#: What the paper shows for each case (Section III, Figs. 2-12).
+PAPER = {
+    "bernitsas1986-spm1": "attracted by the 2nd critical point (Fig. 2)",
+    "bernitsas1986-spm2": "same as SPM 1 with the stiffer rope (Fig. 2)",
+    "bernitsas1986-spm3": "symmetric points; attracted by a stable oblique point (Fig. 3)",
+    "bernitsas1986-spm4": "galloping for a long time, then settles (Figs. 8-9)",
+    "bernitsas1986-spm5": "galloping for a long time, then settles (Figs. 8-9)",
+    "bernitsas1986-spm6": "large surge/sway motion, then a limit cycle (Figs. 10-12)",
+}
+
+
+def _stability_table(rows: list[tuple[str, dict]]) -> Table:
+    table = Table(title="Bernitsas & Papoulias (1986): critical points and stability")
+    for col in ("case", "#", "x/L", "y/L", "psi", "l/L", "T'", "type", "unstable modes"):
+        table.add_column(col, justify="right" if col not in ("case", "type") else "left")
+    for name, r in rows:
+        table.add_row(name.removeprefix("bernitsas1986-"), str(r["index"]), f"{r['x_L']:.4f}",
+                      f"{r['y_L']:.4f}", f"{r['psi_rad']:.4f}", f"{r['line_length_L']:.4f}",
+                      f"{r['tension_nd']:.5f}", r["type"], r["unstable_behaviour"])
+    return table
+
+
+def run_demo(out_dir: Path, console: Console, with_progress) -> None:
+    """Run the main job into ``out_dir``; ``with_progress(job, label)`` shows a bar."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    rows, lines, records = [], [], {}
+    for name in CASES:
+        loaded = api.load(name)
+        stab = stability(loaded.system, case_hash=loaded.case_hash)
+        write_dataset(stab, out_dir / f"{name}_stability.nc")
+        records[name] = equilibrium_records(stab)
+        rows += [(name, r) for r in records[name]]
+    console.print(_stability_table(rows))
+    (out_dir / "stability.json").write_text(json.dumps(records, indent=2))
+    for name in CASES:
+        loaded = api.load(name)
+        ckpt = out_dir / f"{name}_simulation.nc.checkpoint.npz"
+        sim = with_progress(lambda cb, loaded=loaded, ckpt=ckpt: simulate(
+            loaded.system, progress=cb, checkpoint=ckpt, case_hash=loaded.case_hash), name)
+        path = write_dataset(sim, out_dir / f"{name}_simulation.nc")
+        pngs = plot_dataset(sim, path)
+        console.print(f"[bold]{name}[/]: {sim.attrs['verdict_message']} "
+                      f"(paper: {PAPER[name]})")
+        lines.append(f"| {name} | {sim.attrs['verdict_message']} | {PAPER[name]} | "
+                     f"{', '.join(p.name for p in pngs)} |")
+    _summary(out_dir, rows, lines)
+    console.print(f"results in {out_dir}/ (summary.md, *.nc, *.png)")
+
+
+def _summary(out_dir: Path, rows, lines) -> None:
+    text = ["# moorsim demo: Bernitsas & Papoulias (1986) SPM cases", "",
+            "## Critical points and stability", "",
+            "| case | # | x/L | y/L | psi [rad] | l/L | T' | type | unstable modes |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    text += [f"| {n} | {r['index']} | {r['x_L']:.4f} | {r['y_L']:.4f} | {r['psi_rad']:.4f} | "
+             f"{r['line_length_L']:.4f} | {r['tension_nd']:.5f} | {r['type']} | "
+             f"{r['unstable_behaviour']} |" for n, r in rows]
+    text += ["", "## Simulations", "", "| case | moorsim verdict | paper | plots |",
+             "|---|---|---|---|", *lines, ""]
+    (out_dir / "summary.md").write_text("\n".join(text))
