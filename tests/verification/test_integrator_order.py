@@ -20,7 +20,7 @@ def test_dop853_order(spm):
     ref = solve_ivp(system.rhs, (0, t_end), y0, method="DOP853", rtol=1e-13,
                     atol=1e-13 * system.state_scales()).y[:, -1]
     scale = system.state_scales()
-    errors, steps = [], [4.0, 2.0, 1.0]
+    errors, steps = [], [20.0, 10.0, 5.0]
     for h in steps:
         sol = solve_ivp(system.rhs, (0, t_end), y0, method="DOP853", first_step=h,
                         max_step=h, rtol=1e3, atol=1e3 * scale)
