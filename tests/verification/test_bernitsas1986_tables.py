@@ -24,7 +24,7 @@ MIRRORED = {4, 5}
 def _table1_points(tables: dict, n: int) -> list[tuple[float, float, float, float, float]]:
     rows = tables["table1_critical_points"]["cases"][CASE_KEYS[n]]
     points = []
-    for label, row in rows.items():
+    for row in rows.values():
         if not isinstance(row, list):
             continue  # "complex conjugate" / "at infinity": no finite point
         y, psi, x, ell, ten = row
@@ -78,7 +78,7 @@ def _table2(tables: dict, n: int) -> list[tuple[str, np.ndarray]]:
     out = []
     for label, entry in tables["table2_eigenvalues"]["cases"][str(n)].items():
         lam = []
-        for key, value in entry.items():
+        for value in entry.values():
             if isinstance(value, list):
                 lam += [complex(value[0], value[1]), complex(value[0], -value[1])]
             else:

@@ -27,7 +27,7 @@ from .verdict import judge
 
 #: A velocity beyond this many current speeds (or r beyond it in Uc/L) means blow-up.
 BLOWUP = 100.0
-CHUNKS = 100
+CHUNKS = 100  # progress and checkpoint intervals per run
 
 
 def initial_state(system: SPMSystem, init: InitialCondition, eq: xr.Dataset) -> np.ndarray:
@@ -109,19 +109,20 @@ def integrate(system: SPMSystem, y0: np.ndarray, t_end: float, dt: float, rtol: 
     atol = rtol * system.state_scales()
     events = _events(system, tension_limit)
     names = ["slack", "blowup", "tension_limit"]
-    edges = np.linspace(0.0, t_end, CHUNKS + 1)
+    grid = np.arange(0.0, t_end + 0.5 * dt, dt)
+    grid[-1] = min(grid[-1], t_end)
+    bounds = np.unique(np.linspace(0, grid.size - 1, CHUNKS + 1).round().astype(int))
     diverged = ""
-    for a, b in zip(edges[:-1], edges[1:], strict=True):
-        if b <= ts[-1] + 1e-9 * t_end:
-            continue
-        grid = np.arange(ts[-1] + dt, b + 0.5 * dt, dt)
-        grid = grid[grid <= b]
+    for i0, i1 in zip(bounds[:-1], bounds[1:], strict=True):
+        if grid[i1] <= ts[-1]:
+            continue  # done before a restart
         with np.errstate(over="ignore", invalid="ignore"):  # rejected trial steps
-            sol = solve_ivp(system.rhs, (ts[-1], b), ys[-1], method="DOP853", t_eval=grid,
-                            rtol=rtol, atol=atol, events=events)
+            sol = solve_ivp(system.rhs, (grid[i0], grid[i1]), ys[-1], method="DOP853",
+                            t_eval=grid[i0 + 1:i1 + 1], rtol=rtol, atol=atol, events=events)
         if sol.status == -1 or not np.all(np.isfinite(sol.y)):
-            raise SimulationError(f"integration failed at t = {sol.t[-1] if sol.t.size else a:.6g}"
-                                  f" s: {sol.message}; try a smaller rtol or check the case")
+            raise SimulationError(f"integration failed between t = {grid[i0]:.6g} s and "
+                                  f"{grid[i1]:.6g} s: {sol.message}; try a smaller rtol or "
+                                  "check the case")
         for i, times in enumerate(sol.t_events):
             ev_t += list(times)
             ev_kind += [names[i]] * len(times)
@@ -133,7 +134,7 @@ def integrate(system: SPMSystem, y0: np.ndarray, t_end: float, dt: float, rtol: 
             break
         _save_checkpoint(checkpoint, key, ts, ys, ev_t, ev_kind)
         if progress is not None:
-            progress(b / t_end)
+            progress(grid[i1] / t_end)
     return np.asarray(ts), np.asarray(ys), np.asarray(ev_t), ev_kind, diverged
 
 
@@ -158,6 +159,8 @@ def simulate(system: SPMSystem, t_end_s: float | None = None,
     t, y, ev_t, ev_kind, diverged = integrate(system, y0, t_end, dt, rtol, limit, progress,
                                               checkpoint, case_hash or "")
     ds = _dataset(system, t, y, ev_t, ev_kind, tscale)
+    ds = ds.assign(equilibrium_x_L=stab.x_L, equilibrium_y_L=stab.y_L,
+                   equilibrium_stable=stab.stable)
     eq_nd = _nondim(system, np.stack([stab[s].values for s in system.state_names], axis=-1))
     signals = {"x": y[:, 0], "y": y[:, 1], "psi": y[:, 2], "tension": ds.tension.values}
     verdict = judge(t, _nondim(system, y), eq_nd, stab.stable.values, signals, diverged)

@@ -26,11 +26,13 @@ class Verdict:
     equilibrium: int = 0
     period_s: float = 0.0
     amplitudes: dict[str, float] = field(default_factory=dict)
+    slow_cycles: int = 0
 
     def attrs(self, time_scale_s: float) -> dict[str, object]:
         """Dataset attributes describing the verdict."""
         out: dict[str, object] = {"verdict": self.kind, "verdict_message": self.message,
-                                  "verdict_equilibrium": self.equilibrium}
+                                  "verdict_equilibrium": self.equilibrium,
+                                  "verdict_slow_cycles": self.slow_cycles}
         if self.kind == "limit cycle":
             out["limit_cycle_period_s"] = self.period_s
             out["limit_cycle_period_nd"] = self.period_s / time_scale_s
@@ -51,6 +53,20 @@ def _crossings(t: np.ndarray, s: np.ndarray) -> np.ndarray:
             out.append(t[i - 1] + frac * (t[i] - t[i - 1]))
             armed = False
     return np.asarray(out)
+
+
+def slow_cycles(s: np.ndarray, level: float, band: float) -> int:
+    """Number of oscillations of ``s`` about ``level``: upward crossings, each counted only
+    after the signal has been below ``level - band`` (so noise and the fast rope mode with
+    amplitude under ``band`` do not count)."""
+    armed, count = False, 0
+    for a, b in zip(s[:-1], s[1:], strict=True):
+        if b < level - band:
+            armed = True
+        elif armed and a < level <= b:
+            count += 1
+            armed = False
+    return count
 
 
 def _cycle_stats(t, signals: dict[str, np.ndarray], key: str):
@@ -77,8 +93,10 @@ def judge(t: np.ndarray, nd_states: np.ndarray, nd_equilibria: np.ndarray,
             else np.array([np.inf]))
     k = int(np.argmin(dist))
     if dist[k] < EQ_TOL:
-        return Verdict("equilibrium", f"settles at equilibrium {k + 1} "
-                       f"(distance {dist[k]:.1e})", equilibrium=k + 1)
+        cycles = slow_cycles(nd_states[:, 1], nd_equilibria[k, 1], 1e-3)
+        return Verdict("equilibrium", f"settles at equilibrium {k + 1} after {cycles} slow "
+                       f"sway cycles (distance {dist[k]:.1e})", equilibrium=k + 1,
+                       slow_cycles=cycles)
     tail = t >= t[0] + 0.5 * (t[-1] - t[0])
     stats = _cycle_stats(t[tail], {n: s[tail] for n, s in signals.items()}, "y")
     if stats is None:
@@ -92,8 +110,8 @@ def judge(t: np.ndarray, nd_states: np.ndarray, nd_equilibria: np.ndarray,
         a, b = cross[-2], cross[-1]
         sel = (t >= a) & (t <= b)
         ampl = {n: float(0.5 * np.ptp(s[sel])) for n, s in signals.items()}
-        return Verdict("limit cycle", f"limit cycle of period {b - a:.4g} s", 0,
-                       float(b - a), ampl)
+        return Verdict("limit cycle", f"limit cycle of period {b - a:.4g} s, sway "
+                       f"amplitude {ampl['y']:.4g} m", 0, float(b - a), ampl)
     if trend < 0 and stable[k]:
         return Verdict("converging", f"oscillation decaying towards equilibrium {k + 1} "
                        f"(distance {dist[k]:.1e}); simulate longer to settle", k + 1)

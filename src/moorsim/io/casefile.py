@@ -6,6 +6,7 @@ Errors name the field, the value and what is allowed, on one line.
 from __future__ import annotations
 
 import copy
+import difflib
 import hashlib
 import json
 import math
@@ -20,8 +21,19 @@ from pydantic import BaseModel, ValidationError
 from ..conventions import KNOT, PrimeScales
 from ..errors import CaseError
 from ..model import (
-    Current, Drift, ForceExpansion, InitialCondition, ManoeuvringModel, Monomial,
-    PowerLawHawser, SimulationSettings, SPMCase, TabulatedHawser, Terminal, Vessel, Wind,
+    Current,
+    Drift,
+    ForceExpansion,
+    InitialCondition,
+    ManoeuvringModel,
+    Monomial,
+    PowerLawHawser,
+    SimulationSettings,
+    SPMCase,
+    TabulatedHawser,
+    Terminal,
+    Vessel,
+    Wind,
     parse_key,
 )
 from .schema import CaseSpec, ExpansionSpec, ManoeuvringSpec
@@ -124,13 +136,23 @@ def apply_overrides(raw: dict[str, Any], overrides: list[str] | None) -> dict[st
 
 
 # -- validation -------------------------------------------------------------------------
+def _loc(e: dict) -> str:
+    return ".".join(str(p) for p in e["loc"] if not str(p).startswith(("power", "table")))
+
+
 def _format_error(err: ValidationError, source: str) -> str:
-    e = err.errors()[0]
-    loc = ".".join(str(p) for p in e["loc"] if not str(p).startswith(("power", "table")))
+    errors = err.errors()
+    extra = [e for e in errors if e["type"] == "extra_forbidden"]
+    e = (extra or errors)[0]  # a misspelt key explains the "missing" one it causes
+    loc = _loc(e)
     kind, value = e["type"], e.get("input")
     if kind == "extra_forbidden":
-        parent = loc.rsplit(".", 1)[0] if "." in loc else ""
-        return f"{source}: unknown field {loc!r}; allowed fields{_allowed(parent)}"
+        parent, _, key = loc.rpartition(".")
+        missing = [_loc(m).rpartition(".")[2] for m in errors if m["type"] == "missing"
+                   and _loc(m).rpartition(".")[0] == parent]
+        close = difflib.get_close_matches(key, missing, n=1)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        return f"{source}: unknown field {loc!r}{hint}; allowed fields{_allowed(parent)}"
     if kind == "missing":
         return f"{source}: missing required field {loc!r}"
     if kind in ("float_parsing", "float_type", "int_parsing", "int_type") and isinstance(
@@ -255,8 +277,8 @@ def to_model(spec: CaseSpec) -> SPMCase:
                                                                  c.direction_rad)),
         terminal=Terminal(spec.terminal.x_m, spec.terminal.y_m), wind=wind, drift=drift,
         water_density_kgpm3=rho, description=spec.description,
-        simulation=SimulationSettings(sim.t_end_s, initial_condition(sim.initial), sim.tension_limit_N,
-                                      sim.rtol, sim.output_step_s),
+        simulation=SimulationSettings(sim.t_end_s, initial_condition(sim.initial),
+                                      sim.tension_limit_N, sim.rtol, sim.output_step_s),
     )
 
 

@@ -41,6 +41,11 @@ def plot_simulation(ds: xr.Dataset, out: Path) -> list[Path]:
     ax.plot(ds.x_L.values, ds.y_L.values, lw=0.7)
     ax.plot(ds.x_L.values[:1], ds.y_L.values[:1], "go", label="start")
     ax.plot(ds.x_L.values[-1:], ds.y_L.values[-1:], "rs", label="end")
+    if "equilibrium_x_L" in ds:
+        stable = ds.equilibrium_stable.values.astype(bool)
+        ex, ey = ds.equilibrium_x_L.values, ds.equilibrium_y_L.values
+        ax.plot(ex[stable], ey[stable], "k*", ms=10, label="stable equilibrium")
+        ax.plot(ex[~stable], ey[~stable], "kx", ms=9, label="unstable equilibrium")
     ax.set_xlabel("distance x/L")
     ax.set_ylabel("offset y/L")
     ax.set_title(f"{ds.attrs.get('case', '')}: trajectory", fontsize=9)
@@ -53,10 +58,44 @@ def plot_simulation(ds: xr.Dataset, out: Path) -> list[Path]:
     return [first, second]
 
 
+def plot_stability(ds: xr.Dataset, out: Path) -> list[Path]:
+    """Equilibria in the x-y plane (stable filled) and their eigenvalues (units Uc/L)."""
+    plt = _pyplot()
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
+    has_eig = "eigenvalue_nd_real" in ds
+    for k in ds.equilibrium.values:
+        e = ds.sel(equilibrium=k)
+        stable = bool(e.stable) if "stable" in ds else True
+        ax1.plot(float(e.x_L), float(e.y_L), "o" if stable else "x", ms=9,
+                 label=f"{k}: {str(e.type.values) if 'type' in ds else ''}")
+        if has_eig:
+            ax2.plot(e.eigenvalue_nd_real.values, e.eigenvalue_nd_imag.values, "o" if stable
+                     else "x", label=f"equilibrium {k}")
+    ax1.plot(0, 0, "k^", label="terminal")
+    ax1.set_xlabel("x/L")
+    ax1.set_ylabel("y/L")
+    ax1.legend(fontsize=8)
+    ax1.grid(alpha=0.3)
+    ax2.axvline(0, color="k", lw=0.8)
+    ax2.set_xlabel("Re lambda (Uc/L)")
+    ax2.set_ylabel("Im lambda (Uc/L)")
+    ax2.grid(alpha=0.3)
+    if has_eig:
+        ax2.legend(fontsize=8)
+    fig.suptitle(f"{ds.attrs.get('case', '')}: equilibria and eigenvalues", fontsize=10)
+    fig.tight_layout()
+    path = out.with_name(out.stem + "_equilibria.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [path]
+
+
 def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
     """Plot a result dataset by its kind (``analysis`` attribute); returns the PNG paths."""
     kind = ds.attrs.get("analysis")
     if kind == "simulate":
         return plot_simulation(ds, Path(out))
+    if kind in ("stability", "equilibria"):
+        return plot_stability(ds, Path(out))
     raise ResultFileError(f"cannot plot a dataset of analysis {kind!r}; "
-                          "plottable: simulate")
+                          "plottable: simulate, stability, equilibria")

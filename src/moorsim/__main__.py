@@ -1,0 +1,5 @@
+"""``python -m moorsim``: the command-line interface."""
+
+from .cli import main
+
+main()

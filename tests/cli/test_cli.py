@@ -1,0 +1,82 @@
+"""The command line: outputs, JSON shape, and bad input as one line with exit code 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+
+def run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "moorsim", *args], capture_output=True,
+                          text=True, timeout=300)
+
+
+def test_cases_list_and_show():
+    res = run("cases")
+    assert res.returncode == 0
+    assert all(f"bernitsas1986-spm{n}" in res.stdout for n in range(1, 7))
+    shown = run("cases", "--show", "bernitsas1986-spm6")
+    assert shown.returncode == 0 and "supertanker" in shown.stdout
+    import yaml
+
+    assert yaml.safe_load(shown.stdout)["name"] == "bernitsas1986-spm6"
+
+
+def test_stability_json_has_the_documented_fields():
+    res = run("stability", "bernitsas1986-spm1", "--format", "json")
+    assert res.returncode == 0, res.stderr
+    doc = json.loads(res.stdout)
+    assert len(doc["equilibria"]) == 3
+    first = doc["equilibria"][0]
+    for key in ("x_L", "y_L", "psi_rad", "line_length_L", "tension_nd", "x_m", "y_m",
+                "tension_N", "eigenvalues_nd", "eigenvalues_per_s", "stable", "type"):
+        assert key in first
+    assert first["stable"] is False and first["type"] == "saddle-spiral"
+    assert first["psi_rad"] == pytest.approx(0.0369, abs=2e-3)
+    lam = [complex(*p) for p in first["eigenvalues_nd"]]
+    per_s = [complex(*p) for p in first["eigenvalues_per_s"]]
+    assert per_s[0] * doc["time_scale_s"] == pytest.approx(lam[0])
+
+
+def test_equilibria_table_and_set_override():
+    res = run("equilibria", "bernitsas1986-spm3", "--set", "current.direction_deg=195")
+    assert res.returncode == 0, res.stderr
+    assert "equilibria" in res.stdout
+
+
+@pytest.mark.parametrize("args,fragment", [
+    (("equilibria", "nosuchcase"), "unknown case 'nosuchcase'"),
+    (("stability", "bernitsas1986-spm1", "--set", "hawser.pp=3"), "no field 'pp'"),
+    (("stability", "bernitsas1986-spm1", "--set", "vessel.length_m=-1"), "greater than 0"),
+    (("stability", "bernitsas1986-spm1", "--set", "current.speed_kn=2 kn"), "key suffix"),
+    (("stability", "bernitsas1986-spm1", "--format", "xml"), "--format 'xml'"),
+    (("simulate", "bernitsas1986-spm1", "--initial", "psi=3"), "--initial"),
+    (("plot", "/nonexistent/result.nc"), "not found"),
+])
+def test_bad_input_one_line_exit_2(args, fragment):
+    res = run(*args)
+    assert res.returncode == 2
+    assert fragment in res.stderr
+    assert "Traceback" not in res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1
+
+
+def test_simulate_writes_netcdf_and_plots(tmp_path):
+    out = tmp_path / "s.nc"
+    res = run("simulate", "bernitsas1986-spm4", "--t-end-nd", "30", "-o", str(out), "--plot")
+    assert res.returncode == 0, res.stderr
+    assert out.exists()
+    assert (tmp_path / "s_timeseries.png").exists() and (tmp_path / "s_trajectory.png").exists()
+    again = run("plot", str(out), "-o", str(tmp_path / "again.nc"))
+    assert again.returncode == 0 and (tmp_path / "again_timeseries.png").exists()
+
+
+def test_blowup_is_reported_not_nan(tmp_path):
+    out = tmp_path / "b.nc"
+    res = run("simulate", "bernitsas1986-spm4", "--set", "vessel.manoeuvring.hull.N.r=0.5",
+              "--t-end", "20000", "-o", str(out))
+    assert res.returncode == 0, res.stderr
+    assert "velocities exceeded" in res.stdout
