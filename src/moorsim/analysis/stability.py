@@ -12,7 +12,7 @@ import xarray as xr
 
 from ..results.provenance import provenance
 from ..system.spm import SPMSystem
-from .equilibria import equilibria as find_all
+from .equilibria import GRID, equilibrium_attrs, equilibrium_variables, find_equilibria
 
 DOF_NAMES = ("surge", "sway", "yaw")
 #: Real parts within this fraction of the largest |lambda| count as zero (marginal).
@@ -67,20 +67,12 @@ def mode_behaviour(lam: complex, dof: str) -> str:
     return f"{dof} divergence"
 
 
-def stability(system: SPMSystem, p=None, eq: xr.Dataset | None = None,
-              case_hash: str | None = None) -> xr.Dataset:
-    """Equilibria plus eigen-analysis at each: the equilibria dataset extended by
-    eigenvalues (1/s and nondimensional), eigenvectors, natural periods, damping ratios,
-    mode DOF and behaviour, the classification and the unstable count."""
-    ds = find_all(system, p, case_hash) if eq is None else eq.copy()
-    n_eq, n = ds.sizes["equilibrium"], len(system.state_names)
-    tscale = float(ds.attrs["time_scale_s"])
-    lams = np.zeros((n_eq, n), complex)
-    vecs = np.zeros((n_eq, n, n), complex)
+def _eigen(system: SPMSystem, states: list[np.ndarray], p=None):
+    n = len(system.state_names)
+    lams = np.zeros((len(states), n), complex)
+    vecs = np.zeros((len(states), n, n), complex)
     kinds, counts, dofs, behaviours = [], [], [], []
-    states = np.stack([ds[s].values for s in system.state_names], axis=-1)
-    for k in range(n_eq):
-        x = states[k]
+    for k, x in enumerate(states):
         lam, vec = _sorted_eig(system.jacobian(x, p))
         lams[k], vecs[k] = lam, vec
         kind, count = classify(lam)
@@ -89,41 +81,50 @@ def stability(system: SPMSystem, p=None, eq: xr.Dataset | None = None,
         dofs.append([mode_dof(vec[:, j], system.length_m) for j in range(n)])
         behaviours.append(", ".join(sorted({mode_behaviour(lam[j], dofs[-1][j])
                                             for j in range(n) if lam[j].real > 0})) or "none")
-    new: dict[str, xr.DataArray] = {}
-    _put(new, "eigenvalue_real", ("equilibrium", "mode"), lams.real, "1/s",
-         "real part of eigenvalue (growth rate)")
-    _put(new, "eigenvalue_imag", ("equilibrium", "mode"), lams.imag, "rad/s",
-         "imaginary part of eigenvalue (angular frequency)")
-    _put(new, "eigenvalue_nd_real", ("equilibrium", "mode"), lams.real * tscale, "1",
-         "real part of eigenvalue in units of Uc/L")
-    _put(new, "eigenvalue_nd_imag", ("equilibrium", "mode"), lams.imag * tscale, "1",
-         "imaginary part of eigenvalue in units of Uc/L")
+    return lams, vecs, kinds, counts, dofs, behaviours
+
+
+def stability(system: SPMSystem, p=None, case_hash: str | None = None) -> xr.Dataset:
+    """Every equilibrium with its eigen-analysis: the variables of
+    :func:`~moorsim.analysis.equilibria.equilibria` plus eigenvalues (1/s and in units of
+    Uc/L), eigenvectors, natural periods, damping ratios, dominant DOF of each mode, the
+    behaviour of unstable modes, the classification and the unstable count."""
+    states, rejected = find_equilibria(system, p)
+    attrs = equilibrium_attrs(system, p, rejected)
+    tscale = attrs["time_scale_s"]
+    lams, vecs, kinds, counts, dofs, behaviours = _eigen(system, states, p)
+    em, esm, eq = ("equilibrium", "mode"), ("equilibrium", "state", "mode"), ("equilibrium",)
     with np.errstate(divide="ignore"):
         period = np.where(np.abs(lams.imag) > 0, 2 * np.pi / np.abs(lams.imag), np.inf)
-    _put(new, "natural_period", ("equilibrium", "mode"), period, "s",
-         "damped natural period 2 pi/|Im lambda| (inf: not oscillatory)")
-    _put(new, "damping_ratio", ("equilibrium", "mode"), -lams.real / np.abs(lams), "1",
-         "damping ratio -Re lambda/|lambda| (negative: growing)")
-    _put(new, "eigenvector_real", ("equilibrium", "state", "mode"), vecs.real, "1",
-         "real part of unit eigenvector (SI state units)")
-    _put(new, "eigenvector_imag", ("equilibrium", "state", "mode"), vecs.imag, "1",
-         "imaginary part of unit eigenvector")
-    eqd = ("equilibrium",)
-    new["mode_dof"] = xr.DataArray(np.array(dofs, dtype=object).reshape(n_eq, n),
-                                   dims=("equilibrium", "mode"))
-    new["stable"] = xr.DataArray(np.array([c == 0 for c in counts], dtype=bool), dims=eqd)
-    new["unstable_count"] = xr.DataArray(np.array(counts, dtype=int), dims=eqd)
-    new["type"] = xr.DataArray(np.array(kinds, dtype=object), dims=eqd)
-    new["unstable_behaviour"] = xr.DataArray(np.array(behaviours, dtype=object), dims=eqd)
-    ds = ds.assign_coords(mode=np.arange(1, n + 1), state=list(system.state_names))
-    ds = ds.assign(new)
-    ds.attrs.update(provenance("stability", system.case.name, case_hash,
-                               jacobian="complex-step"))
-    return ds
+    data = equilibrium_variables(system, states, p)
+    data.update(
+        eigenvalue_real=(em, lams.real, _a("1/s", "real part of eigenvalue (growth rate)")),
+        eigenvalue_imag=(em, lams.imag, _a("rad/s", "imaginary part of eigenvalue")),
+        eigenvalue_nd_real=(em, lams.real * tscale, _a("1", "Re lambda in units of Uc/L")),
+        eigenvalue_nd_imag=(em, lams.imag * tscale, _a("1", "Im lambda in units of Uc/L")),
+        natural_period=(em, period, _a("s", "damped period 2 pi/|Im lambda| (inf: none)")),
+        damping_ratio=(em, -lams.real / np.abs(lams),
+                       _a("1", "damping ratio -Re lambda/|lambda| (negative: growing)")),
+        eigenvector_real=(esm, vecs.real, _a("1", "real part of unit eigenvector (SI)")),
+        eigenvector_imag=(esm, vecs.imag, _a("1", "imaginary part of unit eigenvector")),
+        mode_dof=(em, np.array(dofs, dtype=object).reshape(lams.shape),
+                  _a("", "dominant degree of freedom of the mode")),
+        stable=(eq, np.array([c == 0 for c in counts], dtype=bool), _a("", "all Re < 0")),
+        unstable_count=(eq, np.array(counts, dtype=int), _a("1", "eigenvalues with Re > 0")),
+        type=(eq, np.array(kinds, dtype=object), _a("", "classification")),
+        unstable_behaviour=(eq, np.array(behaviours, dtype=object),
+                            _a("", "fishtailing, galloping, divergence ...")),
+    )
+    attrs.update(provenance("stability", system.case.name, case_hash, grid=GRID,
+                            jacobian="complex-step"))
+    coords = {"equilibrium": np.arange(1, len(states) + 1),
+              "mode": np.arange(1, len(system.state_names) + 1),
+              "state": list(system.state_names)}
+    return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
-def _put(out: dict, name: str, dims, values, units: str, long_name: str) -> None:
-    out[name] = xr.DataArray(values, dims=dims, attrs={"units": units, "long_name": long_name})
+def _a(units: str, long_name: str) -> dict[str, str]:
+    return {"units": units, "long_name": long_name}
 
 
 def eigenvalues(ds: xr.Dataset, k: int, nondimensional: bool = True) -> np.ndarray:

@@ -13,7 +13,7 @@ vessel:
   fairlead_x_m: 29.4857        # xp/L = 0.505 (Table 3)
   manoeuvring:
     normalisation: bernitsas1986
-    reference_speed_mps: 1.2861111   # Uc = 2.5 kn, the speed of the prime system
+    reference_speed_kn: 2.5          # Uc = 2.5 kn = 1.286 m/s, the speed of the prime system
     mass: 0.017                      # m/(rho/2 L^3), Table 3
     yaw_inertia: 0.00188             # (Izz - N_rdot)/(rho/2 L^5), Table 3 gives the sum only
     added_mass:

@@ -13,7 +13,7 @@ vessel:
   fairlead_x_m: 152.2012       # xp/L = 0.4683 (Table 3)
   manoeuvring:
     normalisation: bernitsas1986
-    reference_speed_mps: 1.2861111   # Uc = 2.5 kn, the speed of the prime system
+    reference_speed_kn: 2.5          # Uc = 2.5 kn = 1.286 m/s, the speed of the prime system
     mass: 0.0181
     yaw_inertia: 0.00222             # (Izz - N_rdot)/(rho/2 L^5), Table 3 gives the sum only
     added_mass:

@@ -215,8 +215,8 @@ def _expansion(terms: dict[str, float], scales: PrimeScales | None, moment: bool
 
 
 def _manoeuvring(spec: ManoeuvringSpec, length: float, rho: float) -> ManoeuvringModel:
-    scales = (PrimeScales(length, spec.reference_speed_mps, rho)
-              if spec.normalisation == "bernitsas1986" else None)
+    scales = (PrimeScales(length, _speed(spec.reference_speed_mps, spec.reference_speed_kn),
+                          rho) if spec.normalisation == "bernitsas1986" else None)
 
     def s(p: int) -> float:
         return 1.0 if scales is None else scales.mass(p)

@@ -52,7 +52,9 @@ class ManoeuvringSpec(Strict):
         description="'si': dimensional values; 'bernitsas1986': prime system of that paper "
                     "(lengths L, velocities U, forces rho/2 L^2 U^2)")
     reference_speed_mps: Positive | None = Field(
-        None, description="speed U of the prime system [m/s]; required for bernitsas1986")
+        None, description="speed U of the prime system [m/s] (bernitsas1986)")
+    reference_speed_kn: Positive | None = Field(
+        None, description="speed U of the prime system [kn] (bernitsas1986)")
     mass: Positive = Field(description="vessel mass [kg | rho/2 L^3]")
     yaw_inertia: Positive = Field(description="yaw moment of inertia about the CG "
                                               "[kg m^2 | rho/2 L^5]")
@@ -64,9 +66,8 @@ class ManoeuvringSpec(Strict):
 
     @model_validator(mode="after")
     def _reference_speed(self) -> ManoeuvringSpec:
-        if self.normalisation == "bernitsas1986" and self.reference_speed_mps is None:
-            raise ValueError("reference_speed_mps is required when normalisation is "
-                             "bernitsas1986")
+        speeds = ("reference_speed_mps", "reference_speed_kn")
+        _one_of(self, speeds, required=self.normalisation == "bernitsas1986")
         return self
 
 

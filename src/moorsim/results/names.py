@@ -26,3 +26,9 @@ def data_array(name: str, dims, values, **extra) -> xr.DataArray:
     units, long_name = VARIABLES[name]
     return xr.DataArray(np.asarray(values), dims=dims, name=name,
                         attrs={"units": units, "long_name": long_name, **extra})
+
+
+def variable(name: str, dims, values, **extra) -> tuple:
+    """``(dims, values, attrs)`` of a registered variable, for one-shot Dataset building."""
+    units, long_name = VARIABLES[name]
+    return (dims, np.asarray(values), {"units": units, "long_name": long_name, **extra})

@@ -1,0 +1,56 @@
+"""Cost of the full stability analysis against one 75 L/Uc simulation, same case, same run.
+
+Target (issue 2): the stability analysis of a case (every equilibrium, eigenvalues,
+eigenvectors, classification, as a dataset) costs less than 1/100 of one simulation of
+75 nondimensional time units (the span of the paper's figures) of the same case.
+
+    .venv/bin/python benchmarks/spm_stability.py [case ...]
+"""
+
+from __future__ import annotations
+
+import statistics
+import sys
+import time
+
+from moorsim import api
+from moorsim.analysis.simulate import simulate
+from moorsim.analysis.stability import stability
+
+
+def _median_time(job, repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        job()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def main(names: list[str]) -> int:
+    worst = 0.0
+    print(f"{'case':22s} {'stability [ms]':>15s} {'simulation 75 L/Uc [s]':>23s} "
+          f"{'ratio':>8s}  verdict")
+    for name in names:
+        loaded = api.load(name)
+        system = loaded.system
+        stab = stability(system)  # warm caches (imports, compiled expansions)
+        t75 = 75.0 * system.length_m / loaded.case.current.speed_mps
+        t_stab = _median_time(lambda s=system: stability(s), 20)
+        result = {}
+
+        def run(s=system, st=stab, t=t75, out=result):
+            out["ds"] = simulate(s, t_end_s=t, stab=st)
+
+        t_sim = _median_time(run, 3)
+        ratio = t_stab / t_sim
+        worst = max(worst, ratio)
+        print(f"{name:22s} {t_stab * 1e3:15.2f} {t_sim:23.3f} {ratio:8.4f}  "
+              f"{result['ds'].attrs['verdict']}")
+    print(f"worst ratio stability/simulation = {worst:.4f} (target < 0.01): "
+          f"{'met' if worst < 0.01 else 'MISSED'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:] or [f"bernitsas1986-spm{n}" for n in range(1, 7)]))
