@@ -9,6 +9,7 @@ from typing import Annotated
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
@@ -34,11 +35,20 @@ def _fmt(x: float, digits: int = 4) -> str:
 
 
 @app.command()
-def cases(show: Annotated[str | None, typer.Option(help="print this case as YAML")] = None
+def cases(show: Annotated[str | None, typer.Option(help="print this case as YAML")] = None,
+          fields: Annotated[bool, typer.Option(help="document every case-file field")] = False
           ) -> None:
-    """List the bundled cases, or print one."""
+    """List the bundled cases, print one, or document the case-file fields."""
     if show:
         out.print(casefile.case_text(show), markup=False, highlight=False, end="")
+        return
+    if fields:
+        table = Table(title="case-file fields (SI; _deg, _kn only where the key says)")
+        for col in ("key", "type", "meaning [unit]"):
+            table.add_column(col)
+        for row in casefile.field_docs():
+            table.add_row(*(escape(cell) for cell in row))
+        out.print(table)
         return
     table = Table(title="bundled cases")
     table.add_column("name")

@@ -14,7 +14,8 @@ from moorsim.io.results import read_dataset, write_dataset
 
 def test_all_bundled_cases_validate():
     names = casefile.bundled_cases()
-    assert sorted(names) == [f"bernitsas1986-spm{n}" for n in range(1, 7)]
+    assert [f"bernitsas1986-spm{n}" for n in range(1, 7)] == sorted(names)[:6]
+    assert "example-tanker-wind-drift" in names
     for name in names:
         case = casefile.load_case(name)
         assert case.current.speed_mps == pytest.approx(2.5 * KNOT)
@@ -102,3 +103,15 @@ def test_stability_netcdf_round_trip(spm, tmp_path):
     assert list(back.type.values) == list(ds.type.values)
     assert back.stable.values.tolist() == ds.stable.values.tolist()
     assert back.attrs["case_hash"] == ds.attrs["case_hash"]
+
+
+def test_every_case_field_is_documented_with_a_unit():
+    rows = casefile.field_docs()
+    assert len(rows) > 60
+    undocumented = [key for key, kind, doc in rows if not doc.strip()
+                    and key.rpartition(".")[2] != "law"]
+    assert undocumented == []
+    for key, kind, doc in rows:
+        leaf = key.rpartition(".")[2]
+        if kind.startswith("number") and leaf.endswith(("_m", "_N", "_s", "_deg", "_kn")):
+            assert "[" in doc, key  # the unit is stated in brackets

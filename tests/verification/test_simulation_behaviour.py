@@ -112,3 +112,16 @@ def test_checkpoint_resume_gives_the_same_result(spm, tmp_path):
     assert min(seen) > 0.5  # the first half was not integrated again
     assert not ckpt.exists()
     np.testing.assert_allclose(resumed.y.values, full.y.values, rtol=0, atol=1e-6)
+
+
+def test_wind_drift_table_example_settles_where_equilibria_says():
+    from moorsim import api
+
+    loaded = api.load("example-tanker-wind-drift")
+    stab = stability(loaded.system)
+    assert stab.sizes["equilibrium"] == 1 and bool(stab.stable[0])
+    ds = simulate(loaded.system, stab=stab)
+    assert ds.attrs["verdict"] == "equilibrium"
+    end = _final_state(ds)
+    assert abs(end[2] - float(stab.psi[0])) < 1e-4
+    assert np.hypot(end[0] - float(stab.x[0]), end[1] - float(stab.y[0])) < 0.05

@@ -294,3 +294,42 @@ def load_case(name_or_path: str, overrides: list[str] | None = None) -> SPMCase:
         raise CaseError(f"case {name_or_path}: field 'current' speed is 0; the SPM analyses "
                         "scale by the current speed, give a speed > 0")
     return to_model(spec)
+
+
+def _type_name(annotation) -> str:
+    """Short readable type of a schema annotation: number, integer, text, list, map, one of."""
+    if typing.get_origin(annotation) is typing.Literal:
+        return "one of " + ", ".join(map(str, typing.get_args(annotation)))
+    if _is_mapping(annotation):
+        return "map"
+    text = str(annotation)
+    for key, name in (("list", "list of numbers"), ("int", "integer"), ("float", "number"),
+                      ("str", "text")):
+        if key in text:
+            return name + (" (optional)" if "None" in text else "")
+    return text
+
+
+def field_docs() -> list[tuple[str, str, str]]:
+    """Every case-file field: dotted key, type, description (with its unit)."""
+    rows: list[tuple[str, str, str]] = []
+
+    def walk(models: list[type[BaseModel]], prefix: str) -> None:
+        for model in models:
+            for name, info in model.model_fields.items():
+                key = f"{prefix}{name}"
+                subs = _submodels(info.annotation)
+                if subs:
+                    rows.append((key, "group", info.description or subs[0].__doc__.split(
+                        "\n")[0]))
+                    walk(subs, key + ".")
+                else:
+                    rows.append((key, _type_name(info.annotation), info.description or ""))
+
+    walk([CaseSpec], "")
+    seen, unique = set(), []
+    for row in rows:
+        if row[0] not in seen:
+            seen.add(row[0])
+            unique.append(row)
+    return unique
