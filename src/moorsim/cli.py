@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import json
+import logging
 import sys
 from pathlib import Path
 from typing import Annotated
 
+import numpy as np
 import typer
 from rich.console import Console
 from rich.markup import escape
@@ -60,8 +62,8 @@ def cases(show: Annotated[str | None, typer.Option(help="print this case as YAML
 
 def _equilibria_table(ds, title: str, with_stability: bool) -> Table:
     table = Table(title=title)
-    for col in ("#", "x/L", "y/L", "psi [rad]", "l/L", "T'", "T [kN]"):
-        table.add_column(col, justify="right")
+    for col in ("#", "x/L", "y/L", "psi [rad]", "l/L", "T'", "T [kN]", "line [deg]"):
+        table.add_column(escape(col), justify="right")
     if with_stability:
         table.add_column("type")
         table.add_column("unstable", justify="right")
@@ -69,7 +71,7 @@ def _equilibria_table(ds, title: str, with_stability: bool) -> Table:
     for rec in equilibrium_records(ds):
         row = [str(rec["index"]), _fmt(rec["x_L"]), _fmt(rec["y_L"]), _fmt(rec["psi_rad"]),
                _fmt(rec["line_length_L"]), f"{rec['tension_nd']:.5f}",
-               f"{rec['tension_N'] / 1e3:.1f}"]
+               f"{rec['tension_N'] / 1e3:.1f}", f"{np.degrees(rec['line_angle_rad']):.2f}"]
         if with_stability:
             lam = ", ".join(f"{a:.4f}{b:+.4f}i" if b else f"{a:.4f}"
                             for a, b in rec["eigenvalues_nd"] if b >= 0)
@@ -117,6 +119,24 @@ def _emit(ds, name: str, format: str, output: Path | None, with_stability: bool)
         sys.stdout.write(json.dumps(doc, indent=2) + "\n")
         return
     out.print(_equilibria_table(ds, f"{name}: equilibria", with_stability))
+    if with_stability:
+        out.print(_modes_table(ds))
+
+
+def _modes_table(ds) -> Table:
+    table = Table(title="modes: eigenvalue, damped period, damping ratio, dominant DOF")
+    for col in ("#", "mode", "lambda L/Uc", "lambda [1/s]", "period [s]", "zeta", "DOF"):
+        table.add_column(escape(col), justify="right")
+    for rec in equilibrium_records(ds):
+        for j, ((a, b), (c, d)) in enumerate(zip(rec["eigenvalues_nd"],
+                                                 rec["eigenvalues_per_s"], strict=True)):
+            if b < 0:
+                continue  # the conjugate of the row above
+            period = rec["natural_periods_s"][j]
+            table.add_row(str(rec["index"]), str(j + 1), f"{a:.4f}{b:+.4f}i",
+                          f"{c:.3e}{d:+.3e}i", "-" if period is None else f"{period:.1f}",
+                          f"{rec['damping_ratios'][j]:+.3f}", rec["mode_dofs"][j])
+    return table
 
 
 @app.command()
@@ -185,6 +205,7 @@ def demo(out_dir: Annotated[Path, typer.Option("--out", help="output folder")] =
 
 def main() -> None:
     """Console entry point: user errors print one line and exit 2."""
+    logging.basicConfig(level=logging.WARNING, format="warning: %(message)s")
     try:
         app()
     except MoorsimError as e:

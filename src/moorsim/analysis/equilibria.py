@@ -12,6 +12,8 @@ Roots where the hawser would lead through the hull are discarded.
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 import xarray as xr
 from scipy.optimize import brentq, minimize_scalar
@@ -22,6 +24,7 @@ from ..results.names import variable
 from ..results.provenance import provenance
 from ..system.spm import SPMSystem
 
+LOG = logging.getLogger(__name__)
 GRID = 2880  # headings on the circle for bracketing (0.125 deg)
 
 
@@ -151,10 +154,23 @@ def equilibrium_attrs(system: SPMSystem, p, rejected: int) -> dict:
             "rejected_through_hull": rejected}
 
 
+def warn_utilisation(system: SPMSystem, states: list[np.ndarray], p=None) -> None:
+    """Log a warning for each equilibrium whose tension exceeds the breaking strength."""
+    sb = system.case.hawser.breaking_strength_N
+    if sb is None:
+        return
+    for k, x in enumerate(states, start=1):
+        ten = float(np.real(system.line(x, p).tension_N))
+        if ten > sb:
+            LOG.warning("equilibrium %d: hawser tension %.4g N exceeds the breaking strength "
+                        "%.4g N (utilisation %.2f)", k, ten, sb, ten / sb)
+
+
 def equilibria(system: SPMSystem, p=None, case_hash: str | None = None) -> xr.Dataset:
     """Dataset of every equilibrium: states, line length, tension, line angles, and the
     nondimensional values of the seed paper (lengths / L, tension / (rho/2 L^2 Uc^2))."""
     states, rejected = find_equilibria(system, p)
+    warn_utilisation(system, states, p)
     attrs = provenance("equilibria", system.case.name, case_hash, grid=GRID)
     attrs.update(equilibrium_attrs(system, p, rejected))
     return xr.Dataset(equilibrium_variables(system, states, p),

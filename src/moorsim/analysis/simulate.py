@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import logging
 import os
 from collections.abc import Callable
 from pathlib import Path
@@ -25,6 +26,7 @@ from ..system.spm import SPMSystem
 from .stability import stability as stability_analysis
 from .verdict import judge
 
+LOG = logging.getLogger(__name__)
 #: A velocity beyond this many current speeds (or r beyond it in Uc/L) means blow-up.
 BLOWUP = 100.0
 CHUNKS = 100  # progress and checkpoint intervals per run
@@ -151,10 +153,11 @@ def simulate(system: SPMSystem, t_end_s: float | None = None,
     pv = system.params()
     tscale = system.length_m / pv["current_speed"]
     dt = float(output_step_s or settings.output_step_s or tscale / 20.0)
-    limit = tension_limit_N or settings.tension_limit_N
+    limit = tension_limit_N or settings.tension_limit_N or system.case.hawser.breaking_strength_N
     if t_end <= 0 or dt <= 0:
         raise CaseError(f"simulation: t_end {t_end} s and output step {dt} s must be > 0")
     stab = stability_analysis(system, case_hash=case_hash) if stab is None else stab
+    _warn_output_step(stab, dt)
     y0 = initial_state(system, initial or settings.initial, stab)
     t, y, ev_t, ev_kind, diverged = integrate(system, y0, t_end, dt, rtol, limit, progress,
                                               checkpoint, case_hash or "")
@@ -173,6 +176,16 @@ def simulate(system: SPMSystem, t_end_s: float | None = None,
     if checkpoint is not None and checkpoint.exists():
         checkpoint.unlink()
     return ds
+
+
+def _warn_output_step(stab: xr.Dataset, dt: float) -> None:
+    """Warn when the output step cannot resolve the shortest natural period."""
+    periods = stab.natural_period.values
+    finite = periods[np.isfinite(periods)]
+    if finite.size and dt > finite.min() / 4.0:
+        LOG.warning("output step %.4g s is more than a quarter of the shortest natural "
+                    "period %.4g s: the output aliases the fastest mode (the integration "
+                    "itself is error-controlled)", dt, finite.min())
 
 
 def _nondim(system: SPMSystem, y: np.ndarray) -> np.ndarray:

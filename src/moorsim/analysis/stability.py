@@ -12,7 +12,13 @@ import xarray as xr
 
 from ..results.provenance import provenance
 from ..system.spm import SPMSystem
-from .equilibria import GRID, equilibrium_attrs, equilibrium_variables, find_equilibria
+from .equilibria import (
+    GRID,
+    equilibrium_attrs,
+    equilibrium_variables,
+    find_equilibria,
+    warn_utilisation,
+)
 
 DOF_NAMES = ("surge", "sway", "yaw")
 #: Real parts within this fraction of the largest |lambda| count as zero (marginal).
@@ -90,6 +96,7 @@ def stability(system: SPMSystem, p=None, case_hash: str | None = None) -> xr.Dat
     Uc/L), eigenvectors, natural periods, damping ratios, dominant DOF of each mode, the
     behaviour of unstable modes, the classification and the unstable count."""
     states, rejected = find_equilibria(system, p)
+    warn_utilisation(system, states, p)
     attrs = equilibrium_attrs(system, p, rejected)
     tscale = attrs["time_scale_s"]
     lams, vecs, kinds, counts, dofs, behaviours = _eigen(system, states, p)

@@ -120,8 +120,9 @@ class TerminalSpec(Strict):
     y_m: float = Field(0.0, description="earth y [m]")
 
 
-class CurrentSpec(Strict):
-    """Uniform current; direction it flows towards, counter-clockwise from earth x."""
+class FlowSpec(Strict):
+    """A uniform flow: speed (m/s or kn) and the direction it goes towards (deg or rad),
+    counter-clockwise from earth x."""
 
     speed_mps: NonNegative | None = Field(None, description="speed [m/s]")
     speed_kn: NonNegative | None = Field(None, description="speed [kn]")
@@ -129,10 +130,14 @@ class CurrentSpec(Strict):
     direction_rad: float | None = Field(None, description="direction towards [rad]")
 
     @model_validator(mode="after")
-    def _units(self) -> CurrentSpec:
+    def _units(self) -> FlowSpec:
         _one_of(self, ("speed_mps", "speed_kn"))
         _one_of(self, ("direction_deg", "direction_rad"))
         return self
+
+
+class CurrentSpec(FlowSpec):
+    """Uniform current; direction it flows towards, counter-clockwise from earth x."""
 
 
 class WindCoefficientsSpec(Strict):
@@ -150,23 +155,13 @@ class WindCoefficientsSpec(Strict):
         return self
 
 
-class WindSpec(Strict):
+class WindSpec(FlowSpec):
     """Steady wind, eqs. (18)-(20); direction it blows towards."""
 
-    speed_mps: NonNegative | None = Field(None, description="wind speed [m/s]")
-    speed_kn: NonNegative | None = Field(None, description="wind speed [kn]")
-    direction_deg: float | None = Field(None, description="direction towards [deg]")
-    direction_rad: float | None = Field(None, description="direction towards [rad]")
     air_density_kgpm3: Positive = Field(1.225, description="air density [kg/m^3]")
     transverse_area_m2: Positive = Field(description="transverse projected area A_T [m^2]")
     lateral_area_m2: Positive = Field(description="lateral projected area A_L [m^2]")
     coefficients: WindCoefficientsSpec
-
-    @model_validator(mode="after")
-    def _units(self) -> WindSpec:
-        _one_of(self, ("speed_mps", "speed_kn"))
-        _one_of(self, ("direction_deg", "direction_rad"))
-        return self
 
 
 class DriftSpec(Strict):

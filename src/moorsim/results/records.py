@@ -31,6 +31,7 @@ def equilibrium_records(ds: xr.Dataset) -> list[dict]:
                 natural_periods_s=[float(p) if np.isfinite(p) else None
                                    for p in e.natural_period.values],
                 damping_ratios=[float(z) for z in e.damping_ratio.values],
+                mode_dofs=[str(d) for d in e.mode_dof.values],
                 stable=bool(e.stable), type=str(e.type.values),
                 unstable_count=int(e.unstable_count),
                 unstable_behaviour=str(e.unstable_behaviour.values),
