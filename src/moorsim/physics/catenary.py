@@ -49,14 +49,14 @@ class CatenaryResult:
 
 def _check(name: str, bad: np.ndarray, values: np.ndarray, allowed: str, names) -> None:
     if np.any(bad):
-        i = np.unravel_index(int(np.flatnonzero(bad.ravel())[0]), bad.shape)
-        label = names[i] if names is not None else f"line {i if bad.ndim > 1 else i[0]}"
-        raise CaseError(f"{label}: {name} = {values[i]!r} is not allowed; {allowed} "
+        i = int(np.flatnonzero(bad)[0])
+        label = str(names[i]) if names is not None else f"line {i}"
+        raise CaseError(f"{label}: {name} = {float(values[i])!r} is not allowed; {allowed} "
                         f"({int(bad.sum())} line(s) affected)")
 
 
 def validate(xf, zf, length, ea, w, cb, names=None) -> None:
-    """One clear error for the first invalid line; ``names`` labels the lines."""
+    """One clear error for the first invalid line (1-D arrays); ``names`` labels lines."""
     for name, arr in (("xf", xf), ("zf", zf), ("length", length), ("ea", ea), ("w", w),
                       ("cb", cb)):
         _check(name, ~np.isfinite(arr), arr, "give a finite number", names)
@@ -78,7 +78,8 @@ def catenary(xf, zf, length, ea, w, cb=0.0, names=None) -> CatenaryResult:
                                    (xf, zf, length, ea, w, cb)))
     shape = arrays[0].shape
     flat = [np.ascontiguousarray(a).ravel() for a in arrays]
-    validate(*(a.reshape(shape) for a in flat), names=names)
+    validate(*flat, names=None if names is None else np.ravel(np.broadcast_to(
+        np.asarray(names), shape)))
     n = flat[0].size
     res = np.empty((n, 5))
     k = np.empty((n, 2, 2))
