@@ -97,7 +97,7 @@ def main() -> int:
           "the span equations of the profile (> 1e-6 of L)")
     rest = ok & ~agree & ~wrong
     print(f"disagreements where MoorPy's answer balances: {int(rest.sum())}; by moorsim "
-          f"profile: {dict(zip(*np.unique(ours.profile[rest], return_counts=True)))}")
+          f"profile: {dict(zip(*np.unique(ours.profile[rest], return_counts=True), strict=False))}")
     for i in np.flatnonzero(rest)[:5]:
         print(f"  line {i}: profile {int(ours.profile[i])}, diff {diff[i]:.2e}, "
               + ", ".join(f"{k}={lines[k][i]:.6g}" for k in lines))

@@ -1,0 +1,180 @@
+"""A vessel moored by catenary lines: spread mooring or turret, horizontal loads and
+their analytic stiffness, and the static equilibrium under steady loads.
+
+Frames as everywhere in moorsim: earth x, y horizontal, z up (still water level z = 0),
+heading psi counter-clockwise. A spread line's fairlead is fixed on the hull (body axes);
+a turret sits at ``turret.position`` on the hull and carries its lines' fairleads in its
+own frame, rotated by the turret angle ``theta`` (earth), free to turn on a frictionless
+bearing unless ``turret.locked``: then the turret turns with the hull. Anchors are earth
+points; an anchor at the seabed (``z <= -depth``) takes the seabed friction coefficient.
+
+The state is ``q = (x, y, psi)`` plus ``theta`` with a free turret.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import CaseError, ConvergenceError
+from ..physics.catenary import CatenaryResult, catenary
+from . import loads_kernel
+from .linetypes import LineType
+
+
+@dataclass(frozen=True)
+class MooringLine:
+    """One line: type, unstretched length [m], earth anchor (x, y, z) [m], fairlead
+    (x, y, z) [m] on the hull (body axes) or on the turret (turret axes), seabed friction."""
+
+    name: str
+    line_type: LineType
+    length: float
+    anchor: tuple[float, float, float]
+    fairlead: tuple[float, float, float]
+    friction: float = 0.0
+
+
+@dataclass(frozen=True)
+class Turret:
+    """Turret at body ``position`` (x, y) [m]; free to rotate unless ``locked``."""
+
+    position: tuple[float, float]
+    locked: bool = False
+
+
+@dataclass(frozen=True)
+class MooringSystem:
+    """Lines on one vessel in water of ``depth`` [m], optionally through a turret."""
+
+    depth: float
+    lines: tuple[MooringLine, ...]
+    turret: Turret | None = None
+    rho: float = 1025.0
+    g: float = 9.80665
+    _arrays: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def __post_init__(self) -> None:
+        if not self.depth > 0:
+            raise CaseError(f"mooring: depth = {self.depth!r} m must be > 0")
+        for ln in self.lines:
+            if not ln.length > 0:
+                raise CaseError(f"line {ln.name!r}: length = {ln.length!r} m must be > 0")
+            if ln.anchor[2] < -self.depth - 1e-9:
+                raise CaseError(f"line {ln.name!r}: anchor z = {float(ln.anchor[2])!r} m is below "
+                                f"the seabed (depth {self.depth} m)")
+        a = self._arrays
+        a["anchor"] = np.array([ln.anchor for ln in self.lines], float)
+        a["fair"] = np.array([ln.fairlead for ln in self.lines], float)
+        a["L"] = np.array([ln.length for ln in self.lines])
+        a["ea"] = np.array([ln.line_type.ea for ln in self.lines])
+        a["w"] = np.array([ln.line_type.weight_in_water(self.rho, self.g) for ln in self.lines])
+        a["mbl"] = np.array([ln.line_type.mbl for ln in self.lines])
+        height = a["anchor"][:, 2] + self.depth
+        a["cb"] = np.where(height <= 1e-9, [ln.friction for ln in self.lines], -height)
+        a["names"] = np.array([ln.name for ln in self.lines])
+
+    @property
+    def n_dof(self) -> int:
+        """3 (x, y, psi), or 4 with a free turret (theta)."""
+        return 4 if self.turret is not None and not self.turret.locked else 3
+
+    def arrays(self) -> dict:
+        """Per-line arrays: anchors, fairleads, L, EA, w, MBL, cb, names."""
+        return self._arrays
+
+
+@dataclass(frozen=True)
+class LineLoads:
+    """Loads of every line at a vessel state: fairlead earth positions (n, 3), solved
+    catenaries, fairlead forces on the vessel (n, 3) [N], total horizontal load
+    ``(Fx, Fy, Mz[, Mt])`` and its Jacobian ``d load/d q``."""
+
+    fairleads: np.ndarray
+    catenary: object
+    forces: np.ndarray
+    total: np.ndarray
+    jacobian: np.ndarray
+
+
+def line_loads(ms: MooringSystem, q) -> LineLoads:
+    """Horizontal loads of the mooring on the vessel at state ``q`` and their Jacobian.
+
+    ``total[2]`` is the yaw moment on the hull about the CG [N m]; with a free turret
+    ``total[3]`` is the yaw moment of the lines about the turret axis, zero at equilibrium.
+    Compiled (:mod:`moorsim.lines.loads_kernel`); raises like :func:`moorsim.catenary`.
+    """
+    a = ms.arrays()
+    q = np.asarray(q, float)
+    n, m = ms.n_dof, a["L"].size
+    mode = 0 if ms.turret is None else (1 if ms.turret.locked else 2)
+    tpos = np.zeros(2) if ms.turret is None else np.asarray(ms.turret.position, float)
+    total, jac = np.empty(n), np.empty((n, n))
+    pos, res, k = np.empty((m, 3)), np.empty((m, 5)), np.empty((m, 2, 2))
+    worst = loads_kernel.loads(q, mode, tpos, a["anchor"], a["fair"], a["L"], a["ea"],
+                               a["w"], a["cb"], total, jac, pos, res, k)
+    if worst < 0 or not np.all(np.isfinite(res)):
+        d = pos[:, :2] - a["anchor"][:, :2]
+        catenary(np.hypot(d[:, 0], d[:, 1]), pos[:, 2] - a["anchor"][:, 2], a["L"], a["ea"],
+                 a["w"], a["cb"], names=a["names"])  # raises with the line named
+    cat = CatenaryResult(res[:, 0], res[:, 1], res[:, 2], res[:, 3], res[:, 4],
+                         np.zeros(m, dtype=int), k)
+    d = pos[:, :2] - a["anchor"][:, :2]
+    u = d / np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-300)[:, None]
+    forces = np.column_stack([-cat.HF * u[:, 0], -cat.HF * u[:, 1], -cat.VF])
+    return LineLoads(pos, cat, forces, total, jac)
+
+
+@dataclass(frozen=True)
+class StaticResult:
+    """Static equilibrium: state q, loads there, stiffness K = -d load/d q, iterations."""
+
+    q: np.ndarray
+    loads: LineLoads
+    stiffness: np.ndarray
+    iterations: int
+
+
+def _initial_state(ms: MooringSystem, ext: np.ndarray) -> np.ndarray:
+    """Start at the origin; a turret vessel starts weathervaned: turret into the load."""
+    q = np.zeros(ms.n_dof)
+    if ms.turret is not None and np.hypot(ext[0], ext[1]) > 0:
+        tx, ty = ms.turret.position
+        q[2] = np.arctan2(-ext[1], -ext[0]) - np.arctan2(ty, tx)  # the turret stays put
+    return q
+
+
+def solve_statics(ms: MooringSystem, external=(0.0, 0.0, 0.0), q0=None, tol: float = 1e-9,
+                  max_iter: int = 100) -> StaticResult:
+    """Equilibrium of the vessel under steady external loads ``(Fx, Fy, Mz)`` (earth
+    force [N] and yaw moment [N m] about the CG): damped Newton on the analytic Jacobian.
+
+    Converged when every force residual is below ``tol`` times the largest line tension
+    (moments over that tension times the system size) and the step is below 1e-10 m.
+    """
+    n = ms.n_dof
+    ext = np.zeros(n)
+    ext[:3] = external
+    q = _initial_state(ms, ext) if q0 is None else np.array(q0, float)
+    size = max(np.abs(ms.arrays()["anchor"][:, :2]).max(), 1.0)
+    weights = np.r_[1.0, 1.0, size, size][:n]  # moments are compared over the system size
+    loads = line_loads(ms, q)
+    for it in range(1, max_iter + 1):
+        res = loads.total + ext
+        scale = max(float(loads.catenary.fairlead_tension.max()), np.abs(ext).max(), 1.0)
+        step = np.linalg.lstsq(loads.jacobian / weights[:, None], -res / weights,
+                               rcond=1e-12)[0]
+        if np.all(np.abs(res) <= tol * scale * weights) and np.max(np.abs(step[:2])) < 1e-10:
+            return StaticResult(q, loads, -loads.jacobian, it)
+        norm = np.linalg.norm(res / weights)
+        lam = 1.0
+        while True:
+            trial = q + lam * step
+            tl = line_loads(ms, trial)
+            if np.linalg.norm((tl.total + ext) / weights) < norm or lam < 1e-3:
+                q, loads = trial, tl
+                break
+            lam *= 0.5
+    raise ConvergenceError(f"static equilibrium not found in {max_iter} Newton steps "
+                           f"(residual {res}); try another initial position q0")
