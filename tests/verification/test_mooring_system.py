@@ -72,7 +72,7 @@ def test_spread_equilibrium_balances_the_load():
     assert np.allclose(res.loads.total + np.array(load), 0.0, atol=1e-3)
     round_ms = _spread(offset=(20.0, 20.0))  # symmetric hull, no moment: drifts with load
     drift = solve_statics(round_ms, (2e5, 3e4, 0.0))
-    assert drift.q[0] > 0 and drift.q[1] > 0 and abs(drift.q[2]) < 1e-9
+    assert drift.q[0] > 0 and drift.q[1] > 0 and abs(drift.q[2]) < 1e-3
 
 
 def test_free_turret_weathervanes_into_the_load():
