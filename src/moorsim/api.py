@@ -31,6 +31,20 @@ def load(name_or_path: str, overrides: list[str] | None = None) -> Loaded:
     return Loaded(case, assemble(case), casefile.case_hash(spec))
 
 
+def load_mooring(name_or_path: str, overrides: list[str] | None = None):
+    """Read a ``kind: mooring`` case (bundled name or path) with overrides."""
+    from .io.mooring_case import to_mooring, validate_mooring
+    from .io.mooring_schema import MooringCaseSpec
+
+    raw = casefile.read_raw(name_or_path)
+    if raw.get("kind") != "mooring":
+        raise CaseError(f"case {name_or_path!r} is a single point mooring case; this command "
+                        "needs a mooring case with catenary lines (kind: mooring)")
+    raw = casefile.apply_overrides(raw, overrides, MooringCaseSpec)
+    spec = validate_mooring(raw, f"case {name_or_path}")
+    return to_mooring(spec), casefile.case_hash(spec)
+
+
 def parse_initial(text: str):
     """An initial condition from ``key=value,key=value`` (keys of ``simulation.initial``)."""
     fields = {}

@@ -180,12 +180,68 @@ def _with_progress(job, label: str):
         return job(lambda frac: bar.update(task, completed=frac))
 
 
+def _statics(case: str, set_: list[str] | None):
+    from .analysis.statics import statics as run
+
+    mooring, digest = api.load_mooring(case, set_)
+    return run(mooring.system, mooring.load, mooring.name, digest), mooring
+
+
+@app.command()
+def lines(case: CaseArg, set_: SetOpt = None) -> None:
+    """Each line at the static equilibrium: fairlead tension, angle, touchdown length and
+    utilisation against its breaking strength."""
+    ds, mooring = _statics(case, set_)
+    table = Table(title=f"{mooring.name}: lines at equilibrium")
+    for col in ("line", "T fairlead [kN]", "H [kN]", "V [kN]", "angle [deg]",
+                "on seabed [m]", "T anchor [kN]", "MBL [kN]", "utilisation"):
+        table.add_column(escape(col), justify="right" if col != "line" else "left")
+    for i, name in enumerate(ds.line.values):
+        u = float(ds.utilisation[i])
+        table.add_row(str(name), f"{float(ds.fairlead_tension[i]) / 1e3:.1f}",
+                      f"{float(ds.horizontal_tension[i]) / 1e3:.1f}",
+                      f"{float(ds.vertical_tension[i]) / 1e3:.1f}",
+                      f"{float(ds.fairlead_angle[i]):.2f}",
+                      f"{float(ds.touchdown_length[i]):.1f}",
+                      f"{float(ds.anchor_tension[i]) / 1e3:.1f}",
+                      f"{float(ds.mbl[i]) / 1e3:.0f}",
+                      f"{u:.3f}" + (" BREAKS" if u > 1 else ""))
+    out.print(table)
+
+
+@app.command()
+def statics(case: CaseArg, set_: SetOpt = None,
+            output: Annotated[Path | None, typer.Option("-o", "--output",
+                                                        help="write NetCDF")] = None) -> None:
+    """Static equilibrium of a moored vessel under its steady load, and the stiffness."""
+    ds, mooring = _statics(case, set_)
+    q = ds.position.values
+    names = [str(d) for d in ds.dof.values]
+    out.print(f"[bold]{mooring.name}[/]: equilibrium under load "
+              f"({mooring.load[0]:.4g} N, {mooring.load[1]:.4g} N, {mooring.load[2]:.4g} N m)")
+    units = {"x": "m", "y": "m", "psi": "deg", "theta": "deg"}
+    for n, v in zip(names, q, strict=True):
+        val = np.degrees(v) if units[n] == "deg" else v
+        out.print(f"  {n:6s} = {val:14.6f} {units[n]}")
+    table = Table(title="stiffness K = -d(Fx, Fy, Mz[, Mt])/d(x, y, psi[, theta])")
+    table.add_column("")
+    for n in names:
+        table.add_column(n, justify="right")
+    for i, n in enumerate(names):
+        table.add_row(n, *(f"{float(v):.4e}" for v in ds.stiffness.values[i]))
+    out.print(table)
+    if output is not None:
+        write_dataset(ds, output)
+        out.print(f"wrote {output}")
+
+
 @app.command()
 def plot(result: Annotated[Path, typer.Argument(help="a moorsim NetCDF result file")],
          output: Annotated[Path | None, typer.Option(
              "-o", "--output", help="PNG path prefix (default: next to the result)")] = None
          ) -> None:
-    """Plot a result file: time series and trajectory of a simulation."""
+    """Plot a result file: a simulation (time series, trajectory), a stability analysis
+    (equilibria, eigenvalues) or a mooring statics (plan and elevation views)."""
     from .plot import plot_dataset
 
     ds = read_dataset(result)

@@ -80,3 +80,38 @@ def test_blowup_is_reported_not_nan(tmp_path):
               "--t-end", "20000", "-o", str(out))
     assert res.returncode == 0, res.stderr
     assert "velocities exceeded" in res.stdout
+
+
+def test_lines_and_statics_of_mooring_cases(tmp_path):
+    res = run("lines", "turret4-chain-200m")
+    assert res.returncode == 0, res.stderr
+    for name in ("T1", "T2", "T3", "T4"):
+        assert name in res.stdout
+    out = tmp_path / "st.nc"
+    res = run("statics", "spread3-chain-200m", "-o", str(out))
+    assert res.returncode == 0, res.stderr
+    assert "stiffness" in res.stdout and out.exists()
+    res = run("plot", str(out))
+    assert res.returncode == 0 and (tmp_path / "st_lines.png").exists()
+
+
+def test_a_line_that_would_break_is_reported():
+    res = run("lines", "spread3-chain-200m", "--set", "loads.force_N=2e7")
+    assert res.returncode == 0
+    assert "BREAKS" in res.stdout and "would break" in res.stderr
+
+
+@pytest.mark.parametrize("args,fragment", [
+    (("lines", "bernitsas1986-spm1"), "single point mooring case"),
+    (("stability", "spread3-chain-200m"), "is a mooring case"),
+    (("lines", "spread3-chain-200m", "--set", "lines.0.lenght_m=3"), "no field 'lenght_m'"),
+    (("lines", "spread3-chain-200m", "--set", "lines.7.length_m=3"), "index 7 is out of range"),
+    (("lines", "spread3-chain-200m", "--set", "lines.0.length_m=-3"), "greater than 0"),
+    (("lines", "spread3-chain-200m", "--set", "lines.0.type=rope"), "type 'rope' is not in"),
+    (("lines", "spread3-chain-200m", "--set", "depth_m=150"), "below the seabed"),
+])
+def test_bad_mooring_input_one_line_exit_2(args, fragment):
+    res = run(*args)
+    assert res.returncode == 2
+    assert fragment in res.stderr and "Traceback" not in res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1

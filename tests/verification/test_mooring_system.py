@@ -91,6 +91,8 @@ def test_bad_mooring_input():
         MooringSystem(200.0, (MooringLine("bad", CHAIN, -3.0, (0, 0, -200), (0, 0, 0)),))
     with pytest.raises(CaseError, match="anchor z = -250.0 m is below the seabed"):
         MooringSystem(200.0, (MooringLine("deep", CHAIN, 300.0, (0, 0, -250), (0, 0, 0)),))
+    with pytest.raises(CaseError, match=r"line 'short': too short: the anchor is 500.00 m"):
+        MooringSystem(200.0, (MooringLine("short", CHAIN, 450.0, (500, 0, -200), (0, 0, -200)),))
     with pytest.raises(CaseError, match="depth = 0.0 m must be > 0"):
         MooringSystem(0.0, ())
 

@@ -95,25 +95,34 @@ def _is_mapping(annotation) -> bool:
     return origin is dict or any(_is_mapping(a) for a in typing.get_args(annotation))
 
 
-def _check_path(keys: list[str], dotted: str) -> None:
-    models: list[type[BaseModel]] = [CaseSpec]
-    for depth, key in enumerate(keys):
+def _check_path(keys: list[str], dotted: str, schema=None) -> None:
+    models: list[type[BaseModel]] = [schema or CaseSpec]
+    depth = 0
+    while depth < len(keys):
+        key = keys[depth]
         fields = {name: f for m in models for name, f in m.model_fields.items()}
         if key not in fields:
             where = ".".join(keys[:depth]) or "the case"
             raise CaseError(f"--set {dotted}: {where} has no field {key!r}; allowed: "
                             f"{', '.join(sorted(fields))}")
         annotation = fields[key].annotation
-        if _is_mapping(annotation) and depth == len(keys) - 2:
-            return  # a key of a coefficient mapping; checked when validated
+        if _is_mapping(annotation):
+            depth += 1  # the next key names an entry of the mapping: any name will do
         models = _submodels(annotation)
-        if not models and depth < len(keys) - 1:
-            raise CaseError(f"--set {dotted}: {'.'.join(keys[:depth + 1])} is a value, "
-                            "not a group of fields")
+        if not models:
+            if depth < len(keys) - 1:
+                raise CaseError(f"--set {dotted}: {'.'.join(keys[:depth + 1])} is a value, "
+                                "not a group of fields")
+            return
+        depth += 1
 
 
-def apply_overrides(raw: dict[str, Any], overrides: list[str] | None) -> dict[str, Any]:
-    """A copy of ``raw`` with ``dotted.key=value`` overrides applied (values parsed as YAML)."""
+def apply_overrides(raw: dict[str, Any], overrides: list[str] | None,
+                    schema=None) -> dict[str, Any]:
+    """A copy of ``raw`` with ``dotted.key=value`` overrides applied (values parsed as YAML).
+
+    A key path must exist in ``schema`` (default: the SPM case schema); list items are
+    addressed by index (``lines.0.length_m``)."""
     data = copy.deepcopy(raw)
     for item in overrides or []:
         if "=" not in item:
@@ -122,14 +131,21 @@ def apply_overrides(raw: dict[str, Any], overrides: list[str] | None) -> dict[st
         keys = [k.strip() for k in dotted.strip().split(".")]
         if not all(keys):
             raise CaseError(f"--set {item!r}: empty key in {dotted!r}")
-        _check_path(keys, dotted)
+        _check_path([k for k in keys if not k.isdigit()], dotted, schema)
         node = data
         for key in keys[:-1]:
-            if not isinstance(node.get(key), dict):
+            if isinstance(node, list):
+                if int(key) >= len(node):
+                    raise CaseError(f"--set {dotted}: index {key} is out of range "
+                                    f"(0..{len(node) - 1})")
+                node = node[int(key)]
+                continue
+            if not isinstance(node.get(key), dict | list):
                 node[key] = {}
             node = node[key]
+        last = int(keys[-1]) if isinstance(node, list) else keys[-1]
         try:
-            node[keys[-1]] = yaml.safe_load(text)
+            node[last] = yaml.safe_load(text)
         except yaml.YAMLError:
             raise CaseError(f"--set {dotted}: value {text!r} is not a valid value") from None
     return data
@@ -140,7 +156,7 @@ def _loc(e: dict) -> str:
     return ".".join(str(p) for p in e["loc"] if not str(p).startswith(("power", "table")))
 
 
-def _format_error(err: ValidationError, source: str) -> str:
+def _format_error(err: ValidationError, source: str, schema=None) -> str:
     errors = err.errors()
     extra = [e for e in errors if e["type"] == "extra_forbidden"]
     e = (extra or errors)[0]  # a misspelt key explains the "missing" one it causes
@@ -152,7 +168,8 @@ def _format_error(err: ValidationError, source: str) -> str:
                    and _loc(m).rpartition(".")[0] == parent]
         close = difflib.get_close_matches(key, missing, n=1)
         hint = f" (did you mean {close[0]!r}?)" if close else ""
-        return f"{source}: unknown field {loc!r}{hint}; allowed fields{_allowed(parent)}"
+        return (f"{source}: unknown field {loc!r}{hint}; allowed fields"
+                f"{_allowed(parent, schema or CaseSpec)}")
     if kind == "missing":
         return f"{source}: missing required field {loc!r}"
     if kind in ("float_parsing", "float_type", "int_parsing", "int_type") and isinstance(
@@ -166,8 +183,8 @@ def _format_error(err: ValidationError, source: str) -> str:
     return f"{source}: {where}{shown} {msg}".replace(": :", ":")
 
 
-def _allowed(parent: str) -> str:
-    models: list[type[BaseModel]] = [CaseSpec]
+def _allowed(parent: str, schema=None) -> str:
+    models: list[type[BaseModel]] = [schema or CaseSpec]
     for key in [k for k in parent.split(".") if k]:
         fields = {n: f for m in models for n, f in m.model_fields.items()}
         if key not in fields:
@@ -282,9 +299,18 @@ def to_model(spec: CaseSpec) -> SPMCase:
     )
 
 
+def case_kind(name_or_path: str) -> str:
+    """``spm`` (a vessel on a hawser) or ``mooring`` (catenary lines)."""
+    return "mooring" if read_raw(name_or_path).get("kind") == "mooring" else "spm"
+
+
 def load_spec(name_or_path: str, overrides: list[str] | None = None) -> CaseSpec:
-    """Read, override and validate a case; returns the schema object."""
-    return validate(apply_overrides(read_raw(name_or_path), overrides), f"case {name_or_path}")
+    """Read, override and validate an SPM case; returns the schema object."""
+    raw = read_raw(name_or_path)
+    if raw.get("kind") == "mooring":
+        raise CaseError(f"case {name_or_path!r} is a mooring case (kind: mooring); this "
+                        "command needs a single point mooring case (see 'moorsim cases')")
+    return validate(apply_overrides(raw, overrides), f"case {name_or_path}")
 
 
 def load_case(name_or_path: str, overrides: list[str] | None = None) -> SPMCase:

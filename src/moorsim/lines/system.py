@@ -74,6 +74,22 @@ class MooringSystem:
         height = a["anchor"][:, 2] + self.depth
         a["cb"] = np.where(height <= 1e-9, [ln.friction for ln in self.lines], -height)
         a["names"] = np.array([ln.name for ln in self.lines])
+        self._check_reach()
+
+    def _check_reach(self) -> None:
+        """A line that cannot reach its fairlead (vessel at the origin, heading 0) even
+        stretched to its breaking load is an input error."""
+        a = self._arrays
+        centre = np.zeros(2) if self.turret is None else np.asarray(self.turret.position)
+        fair = a["fair"].copy()
+        fair[:, :2] += centre
+        chord = np.linalg.norm(fair - a["anchor"], axis=1)
+        reach = a["L"] * (1.0 + a["mbl"] / a["ea"])
+        for name, c, r in zip(a["names"], chord, reach, strict=True):
+            if c > r:
+                raise CaseError(f"line {name!r}: too short: the anchor is {c:.2f} m from its "
+                                f"fairlead, but the line reaches only {r:.2f} m stretched to "
+                                "its breaking load; lengthen it or move the anchor")
 
     @property
     def n_dof(self) -> int:

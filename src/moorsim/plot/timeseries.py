@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import xarray as xr
 
 from ..errors import ResultFileError
@@ -90,6 +91,39 @@ def plot_stability(ds: xr.Dataset, out: Path) -> list[Path]:
     return [path]
 
 
+def plot_statics(ds: xr.Dataset, out: Path) -> list[Path]:
+    """Plan and elevation views of a moored vessel's lines at equilibrium."""
+    plt = _pyplot()
+    fig, (plan, elev) = plt.subplots(1, 2, figsize=(12, 5))
+    depth = float(ds.attrs.get("depth_m", 0.0))
+    for i, name in enumerate(ds.line.values):
+        pts = ds.shape.values[i]
+        plan.plot(pts[:, 0], pts[:, 1], lw=1.2, label=str(name))
+        radial = np.hypot(pts[:, 0] - pts[-1, 0], pts[:, 1] - pts[-1, 1])
+        elev.plot(-radial, pts[:, 2], lw=1.2, label=str(name))
+        plan.plot(*ds.anchor.values[i, :2], "kv")
+    fair = ds.fairlead.values
+    plan.plot(fair[:, 0], fair[:, 1], "r.", ms=8)
+    plan.set_aspect("equal")
+    plan.set_xlabel("x [m]")
+    plan.set_ylabel("y [m]")
+    plan.set_title("plan view (anchors v, fairleads .)", fontsize=9)
+    elev.axhline(-depth, color="saddlebrown", lw=1.5)
+    elev.axhline(0.0, color="tab:blue", lw=0.8)
+    elev.set_xlabel("horizontal distance from the fairlead [m]")
+    elev.set_ylabel("z [m]")
+    elev.set_title("elevation of each line in its own plane", fontsize=9)
+    for ax in (plan, elev):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"{ds.attrs.get('case', '')}: static equilibrium", fontsize=10)
+    fig.tight_layout()
+    path = out.with_name(out.stem + "_lines.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [path]
+
+
 def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
     """Plot a result dataset by its kind (``analysis`` attribute); returns the PNG paths."""
     kind = ds.attrs.get("analysis")
@@ -97,5 +131,7 @@ def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
         return plot_simulation(ds, Path(out))
     if kind in ("stability", "equilibria"):
         return plot_stability(ds, Path(out))
+    if kind == "statics":
+        return plot_statics(ds, Path(out))
     raise ResultFileError(f"cannot plot a dataset of analysis {kind!r}; "
-                          "plottable: simulate, stability, equilibria")
+                          "plottable: simulate, stability, equilibria, statics")

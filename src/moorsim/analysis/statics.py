@@ -1,0 +1,91 @@
+"""Static equilibrium of a moored vessel as a labelled dataset: position, stiffness, and
+every line's tensions, angle, touchdown length, utilisation and shape."""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+import xarray as xr
+
+from ..lines.system import MooringSystem, StaticResult, solve_statics
+from ..physics.catenary_shape import shape
+from ..results.provenance import provenance
+
+LOG = logging.getLogger(__name__)
+DOFS = ("x", "y", "psi", "theta")
+UNITS = {"x": "m", "y": "m", "psi": "rad", "theta": "rad"}
+
+
+def _shapes(ms: MooringSystem, res: StaticResult, n: int = 60) -> np.ndarray:
+    a = ms.arrays()
+    cat = res.loads.catenary
+    pts = np.zeros((len(ms.lines), n, 3))
+    for i in range(len(ms.lines)):
+        anchor, fair = a["anchor"][i], res.loads.fairleads[i]
+        d = fair[:2] - anchor[:2]
+        xf = float(np.hypot(*d))
+        u = d / xf if xf > 0 else np.array([1.0, 0.0])
+        code = int(_profile(ms, res, i))
+        x, z = shape(code, cat.HF[i], cat.VF[i], cat.HA[i], cat.VA[i], cat.LBot[i],
+                     a["L"][i], a["ea"][i], a["w"][i], a["cb"][i], xf, fair[2] - anchor[2], n)
+        pts[i, :, 0] = anchor[0] + x * u[0]
+        pts[i, :, 1] = anchor[1] + x * u[1]
+        pts[i, :, 2] = anchor[2] + z
+    return pts
+
+
+def _profile(ms: MooringSystem, res: StaticResult, i: int) -> int:
+    from ..physics.catenary import catenary
+
+    a = ms.arrays()
+    fair = res.loads.fairleads[i]
+    d = fair[:2] - a["anchor"][i, :2]
+    one = catenary(np.hypot(*d), fair[2] - a["anchor"][i, 2], a["L"][i], a["ea"][i],
+                   a["w"][i], a["cb"][i])
+    return int(one.profile)
+
+
+def statics(ms: MooringSystem, load=(0.0, 0.0, 0.0), name: str = "", case_hash: str = "",
+            q0=None) -> xr.Dataset:
+    """Solve the equilibrium under ``load`` (Fx, Fy [N], Mz [N m], earth) and describe it."""
+    res = solve_statics(ms, load, q0)
+    a = ms.arrays()
+    cat = res.loads.catenary
+    dofs = list(DOFS[:ms.n_dof])
+    fair_t = np.hypot(cat.HF, cat.VF)
+    util = fair_t / a["mbl"]
+    for nm, t, mbl in zip(a["names"], fair_t, a["mbl"], strict=True):
+        if t > mbl:
+            LOG.warning("line %s: fairlead tension %.4g N exceeds its breaking load %.4g N "
+                        "(utilisation %.2f): the line would break", nm, t, mbl, t / mbl)
+    pts = _shapes(ms, res)
+    line = ("line",)
+    ds = xr.Dataset(
+        {
+            "position": (("dof",), res.q, {"long_name": "equilibrium state",
+                                          "units": ", ".join(UNITS[d] for d in dofs)}),
+            "stiffness": (("dof", "dof_j"), res.stiffness,
+                          {"long_name": "K = -d load/d state at equilibrium",
+                           "units": "N/m, N, N m per m or rad"}),
+            "fairlead_tension": (line, fair_t, {"units": "N"}),
+            "anchor_tension": (line, np.hypot(cat.HA, cat.VA), {"units": "N"}),
+            "horizontal_tension": (line, cat.HF, {"units": "N"}),
+            "vertical_tension": (line, cat.VF, {"units": "N"}),
+            "fairlead_angle": (line, np.degrees(np.arctan2(cat.VF, cat.HF)),
+                               {"units": "deg", "long_name": "line angle below horizontal"}),
+            "touchdown_length": (line, cat.LBot, {"units": "m",
+                                                  "long_name": "length on the seabed"}),
+            "mbl": (line, a["mbl"], {"units": "N", "long_name": "minimum breaking load"}),
+            "utilisation": (line, util, {"units": "1", "long_name": "fairlead tension / MBL"}),
+            "fairlead": (("line", "xyz"), res.loads.fairleads, {"units": "m"}),
+            "anchor": (("line", "xyz"), a["anchor"], {"units": "m"}),
+            "shape": (("line", "point", "xyz"), pts, {"units": "m",
+                                                      "long_name": "points along each line"}),
+        },
+        coords={"dof": dofs, "dof_j": dofs, "line": list(a["names"]), "xyz": ["x", "y", "z"],
+                "point": np.arange(pts.shape[1])},
+    )
+    ds.attrs.update(provenance("statics", name, case_hash, iterations=res.iterations))
+    ds.attrs.update(depth_m=ms.depth, load_N=list(map(float, load)))
+    return ds

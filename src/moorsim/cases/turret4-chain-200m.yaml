@@ -1,0 +1,20 @@
+# Four-line chain turret mooring in 200 m of water: the turret 100 m ahead of the CG
+# carries four R4 studless chains (120 mm) at 45/135/225/315 deg on a 7 m radius, free to
+# turn on its bearing, so the vessel weathervanes into the steady load.
+kind: mooring
+name: turret4-chain-200m
+description: Four-line chain turret mooring (free turret), 200 m depth, steady 202 kN load
+source: moorsim example; line properties from diameter
+depth_m: 200.0
+line_types:
+  chain120: {material: chain, diameter_m: 0.12, grade: R4}
+turret: {x_m: 100.0, y_m: 0.0, locked: false}
+lines:
+  - {name: T1, type: chain120, length_m: 850.0, anchor_m: [665.685, 565.685, -200.0], fairlead_m: [4.9497, 4.9497, -10.0]}
+  - {name: T2, type: chain120, length_m: 850.0, anchor_m: [-465.685, 565.685, -200.0], fairlead_m: [-4.9497, 4.9497, -10.0]}
+  - {name: T3, type: chain120, length_m: 850.0, anchor_m: [-465.685, -565.685, -200.0], fairlead_m: [-4.9497, -4.9497, -10.0]}
+  - {name: T4, type: chain120, length_m: 850.0, anchor_m: [665.685, -565.685, -200.0], fairlead_m: [4.9497, -4.9497, -10.0]}
+loads:
+  force_N: 2.0224e5
+  direction_deg: 8.5308
+  moment_Nm: 0.0

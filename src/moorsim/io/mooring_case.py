@@ -1,0 +1,55 @@
+"""Load ``kind: mooring`` case files into :class:`moorsim.lines.system.MooringSystem`."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+from pydantic import ValidationError
+
+from ..errors import CaseError
+from ..lines.linetypes import LineType, line_type
+from ..lines.system import MooringLine, MooringSystem, Turret
+from .casefile import _format_error
+from .mooring_schema import LineTypeSpec, MooringCaseSpec
+
+
+@dataclass(frozen=True)
+class MooringCase:
+    """A validated mooring case: the system and its steady load (Fx, Fy, Mz)."""
+
+    name: str
+    system: MooringSystem
+    load: tuple[float, float, float]
+    spec: MooringCaseSpec
+
+
+def _line_type(name: str, spec: LineTypeSpec) -> LineType:
+    if spec.material == "custom":
+        return LineType(name, spec.diameter_m, spec.diameter_m, spec.mass_kgpm, spec.ea_N,
+                        spec.mbl_N)
+    return line_type(spec.material, spec.diameter_m, spec.grade, name=name)
+
+
+def validate_mooring(raw: dict[str, Any], source: str) -> MooringCaseSpec:
+    """Validate a raw ``kind: mooring`` mapping; one-line :class:`CaseError`."""
+    try:
+        return MooringCaseSpec.model_validate(raw)
+    except ValidationError as err:
+        raise CaseError(_format_error(err, source, MooringCaseSpec)) from None
+
+
+def to_mooring(spec: MooringCaseSpec) -> MooringCase:
+    """The frozen mooring system of a validated case."""
+    types = {k: _line_type(k, v) for k, v in spec.line_types.items()}
+    lines = tuple(MooringLine(ln.name, types[ln.type], ln.length_m, tuple(ln.anchor_m),
+                              tuple(ln.fairlead_m), ln.friction) for ln in spec.lines)
+    turret = None if spec.turret is None else Turret((spec.turret.x_m, spec.turret.y_m),
+                                                     spec.turret.locked)
+    system = MooringSystem(spec.depth_m, lines, turret, spec.water_density_kgpm3,
+                           spec.gravity_mps2)
+    d = math.radians(spec.loads.direction_deg)
+    load = (spec.loads.force_N * math.cos(d), spec.loads.force_N * math.sin(d),
+            spec.loads.moment_Nm)
+    return MooringCase(spec.name, system, load, spec)

@@ -1,0 +1,88 @@
+"""Case-file schema of a moored vessel on catenary lines (``kind: mooring``)."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import Field, model_validator
+
+from .schema import NonNegative, Positive, Strict
+
+Point = Annotated[list[float], Field(min_length=3, max_length=3)]
+
+
+class LineTypeSpec(Strict):
+    """A line type: from a material and nominal diameter, or given explicitly."""
+
+    material: Literal["chain", "chain_studlink", "wire", "wire_fibre_core", "nylon",
+                      "polyester", "polypropylene", "custom"] = Field(
+        description="material (formulas in moorsim.lines.linetypes) or custom")
+    diameter_m: Positive = Field(description="nominal diameter [m] (custom: the "
+                                             "volume-equivalent diameter, for buoyancy)")
+    grade: Literal["ORQ", "R3", "R3S", "R4", "R4S", "R5"] = Field(
+        "R4", description="chain grade for the breaking load")
+    mass_kgpm: Positive | None = Field(None, description="custom: mass in air [kg/m]")
+    ea_N: Positive | None = Field(None, description="custom: axial stiffness EA [N]")
+    mbl_N: Positive | None = Field(None, description="custom: minimum breaking load [N]")
+
+    @model_validator(mode="after")
+    def _custom(self) -> LineTypeSpec:
+        given = [self.mass_kgpm, self.ea_N, self.mbl_N]
+        if self.material == "custom" and any(v is None for v in given):
+            raise ValueError("a custom line type needs mass_kgpm, ea_N and mbl_N")
+        if self.material != "custom" and any(v is not None for v in given):
+            raise ValueError("mass_kgpm, ea_N, mbl_N are only for material: custom")
+        return self
+
+
+class MooringLineSpec(Strict):
+    """One mooring line from an earth anchor to a fairlead on the hull or turret."""
+
+    name: str = Field(description="label")
+    type: str = Field(description="a key of line_types")
+    length_m: Positive = Field(description="unstretched length [m]")
+    anchor_m: Point = Field(description="anchor (x, y, z) in earth axes [m]")
+    fairlead_m: Point = Field(description="fairlead (x, y, z) [m] in body axes, or in "
+                                          "turret axes when the case has a turret")
+    friction: NonNegative = Field(0.0, description="seabed Coulomb friction coefficient [-]")
+
+
+class TurretSpec(Strict):
+    """Turret on the hull: its centre in body axes, free on its bearing or locked."""
+
+    x_m: float = Field(description="turret centre ahead of the CG [m]")
+    y_m: float = Field(0.0, description="turret centre to port of the CG [m]")
+    locked: bool = Field(False, description="true: the turret turns with the hull")
+
+
+class SteadyLoadSpec(Strict):
+    """Steady environmental load on the vessel (current, wind and mean drift together)."""
+
+    force_N: NonNegative = Field(0.0, description="horizontal force [N]")
+    direction_deg: float = Field(0.0, description="direction the force acts towards [deg]")
+    moment_Nm: float = Field(0.0, description="yaw moment about the CG [N m]")
+
+
+class MooringCaseSpec(Strict):
+    """A vessel moored by catenary lines (spread or turret)."""
+
+    kind: Literal["mooring"] = Field(description="case kind")
+    name: str = Field(description="case name")
+    description: str = Field("", description="what the case is")
+    source: str = Field("", description="where the data come from")
+    water_density_kgpm3: Positive = Field(1025.0, description="sea water density [kg/m^3]")
+    gravity_mps2: Positive = Field(9.80665, description="gravity [m/s^2]")
+    depth_m: Positive = Field(description="water depth [m]")
+    line_types: dict[str, LineTypeSpec] = Field(description="line types by name")
+    lines: list[MooringLineSpec] = Field(min_length=1, description="the mooring lines")
+    turret: TurretSpec | None = Field(None, description="turret; omit for spread mooring")
+    loads: SteadyLoadSpec = Field(default_factory=SteadyLoadSpec,
+                                  description="steady load for the static equilibrium")
+
+    @model_validator(mode="after")
+    def _types(self) -> MooringCaseSpec:
+        for ln in self.lines:
+            if ln.type not in self.line_types:
+                raise ValueError(f"line {ln.name!r}: type {ln.type!r} is not in line_types "
+                                 f"({', '.join(self.line_types)})")
+        return self
