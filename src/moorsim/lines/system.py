@@ -87,7 +87,7 @@ class MooringSystem:
         reach = a["L"] * (1.0 + a["mbl"] / a["ea"])
         for name, c, r in zip(a["names"], chord, reach, strict=True):
             if c > r:
-                raise CaseError(f"line {name!r}: too short: the anchor is {c:.2f} m from its "
+                raise CaseError(f"line {str(name)!r}: too short: the anchor is {c:.2f} m from its "
                                 f"fairlead, but the line reaches only {r:.2f} m stretched to "
                                 "its breaking load; lengthen it or move the anchor")
 
