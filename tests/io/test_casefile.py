@@ -16,7 +16,13 @@ def test_all_bundled_cases_validate():
     names = casefile.bundled_cases()
     assert [f"bernitsas1986-spm{n}" for n in range(1, 7)] == sorted(names)[:6]
     assert "example-tanker-wind-drift" in names
+    from moorsim import api
+
     for name in names:
+        if casefile.case_kind(name) == "mooring":
+            mooring, _ = api.load_mooring(name)
+            assert len(mooring.system.lines) >= 1
+            continue
         case = casefile.load_case(name)
         assert case.current.speed_mps == pytest.approx(2.5 * KNOT)
         assert case.current.direction_rad == pytest.approx(math.pi)
