@@ -26,6 +26,11 @@ def _shapes(ms: MooringSystem, res: StaticResult, n: int = 60) -> np.ndarray:
         d = fair[:2] - anchor[:2]
         xf = float(np.hypot(*d))
         u = d / xf if xf > 0 else np.array([1.0, 0.0])
+        if a["multi"][i]:
+            s, z = _multisegment_shape(ms, ms.lines[i], xf, fair[2], n)
+            pts[i, :, 0], pts[i, :, 1] = anchor[0] + s * u[0], anchor[1] + s * u[1]
+            pts[i, :, 2] = z
+            continue
         code = int(_profile(ms, res, i))
         x, z = shape(code, cat.HF[i], cat.VF[i], cat.HA[i], cat.VA[i], cat.LBot[i],
                      a["L"][i], a["ea"][i], a["w"][i], a["cb"][i], xf, fair[2] - anchor[2], n)
@@ -33,6 +38,30 @@ def _shapes(ms: MooringSystem, res: StaticResult, n: int = 60) -> np.ndarray:
         pts[i, :, 1] = anchor[1] + x * u[1]
         pts[i, :, 2] = anchor[2] + z
     return pts
+
+
+def _multisegment_shape(ms, line, xf, z_fair, n):
+    """Points along a multi-segment line: each segment's catenary between its ends."""
+    from ..lines.multiseg import solve_multisegment
+
+    sol = solve_multisegment(line.segments, line.connectors, xf, line.anchor[2], z_fair,
+                             ms.depth, line.friction, ms.rho, ms.g, name=line.name)
+    ends = [(0.0, line.anchor[2]), *map(tuple, sol.nodes), (xf, z_fair)]
+    per = max(n // len(line.segments), 2)
+    s_all, z_all = [], []
+    for k, (seg, cat) in enumerate(zip(line.segments, sol.segments, strict=True)):
+        (sa, za), (sb, zb) = ends[k], ends[k + 1]
+        lt = seg.line_type
+        h = za + ms.depth
+        cb = line.friction if h <= 1e-9 else -h
+        x, z = shape(int(cat.profile), float(cat.HF), float(cat.VF), float(cat.HA),
+                     float(cat.VA), float(cat.LBot), seg.length, lt.ea,
+                     lt.weight_in_water(ms.rho, ms.g), cb, abs(sb - sa), zb - za, per)
+        s_all.append(sa + np.sign(sb - sa or 1.0) * x)
+        z_all.append(za + z)
+    s_cat, z_cat = np.concatenate(s_all), np.concatenate(z_all)
+    idx = np.linspace(0, s_cat.size - 1, n).round().astype(int)
+    return s_cat[idx], z_cat[idx]
 
 
 def _profile(ms: MooringSystem, res: StaticResult, i: int) -> int:

@@ -10,6 +10,7 @@ from pydantic import ValidationError
 
 from ..errors import CaseError
 from ..lines.linetypes import LineType, line_type
+from ..lines.multiseg import Connector, Segment
 from ..lines.system import MooringLine, MooringSystem, Turret
 from .casefile import _format_error
 from .mooring_schema import LineTypeSpec, MooringCaseSpec
@@ -32,6 +33,16 @@ def _line_type(name: str, spec: LineTypeSpec) -> LineType:
     return line_type(spec.material, spec.diameter_m, spec.grade, name=name)
 
 
+def _line(ln, types: dict[str, LineType]) -> MooringLine:
+    if ln.segments is None:
+        return MooringLine(ln.name, types[ln.type], ln.length_m, tuple(ln.anchor_m),
+                           tuple(ln.fairlead_m), ln.friction)
+    segs = [Segment(types[sg.type], sg.length_m) for sg in ln.segments]
+    conns = [Connector(cn.mass_kg, cn.volume_m3) for cn in ln.connectors]
+    return MooringLine.multisegment(ln.name, segs, conns, ln.anchor_m, ln.fairlead_m,
+                                    ln.friction)
+
+
 def validate_mooring(raw: dict[str, Any], source: str) -> MooringCaseSpec:
     """Validate a raw ``kind: mooring`` mapping; one-line :class:`CaseError`."""
     try:
@@ -43,8 +54,7 @@ def validate_mooring(raw: dict[str, Any], source: str) -> MooringCaseSpec:
 def to_mooring(spec: MooringCaseSpec) -> MooringCase:
     """The frozen mooring system of a validated case."""
     types = {k: _line_type(k, v) for k, v in spec.line_types.items()}
-    lines = tuple(MooringLine(ln.name, types[ln.type], ln.length_m, tuple(ln.anchor_m),
-                              tuple(ln.fairlead_m), ln.friction) for ln in spec.lines)
+    lines = tuple(_line(ln, types) for ln in spec.lines)
     turret = None if spec.turret is None else Turret((spec.turret.x_m, spec.turret.y_m),
                                                      spec.turret.locked)
     system = MooringSystem(spec.depth_m, lines, turret, spec.water_density_kgpm3,

@@ -35,16 +35,50 @@ class LineTypeSpec(Strict):
         return self
 
 
-class MooringLineSpec(Strict):
-    """One mooring line from an earth anchor to a fairlead on the hull or turret."""
+class SegmentSpec(Strict):
+    """One segment of a multi-segment line."""
 
-    name: str = Field(description="label")
     type: str = Field(description="a key of line_types")
     length_m: Positive = Field(description="unstretched length [m]")
+
+
+class ConnectorSpec(Strict):
+    """A connector between segments: clump weight and/or buoy."""
+
+    mass_kg: NonNegative = Field(0.0, description="lumped mass [kg]")
+    volume_m3: NonNegative = Field(0.0, description="displaced volume [m^3]")
+
+
+class MooringLineSpec(Strict):
+    """One mooring line from an earth anchor to a fairlead on the hull or turret: one
+    type and length, or segments (anchor to fairlead) with connectors between them."""
+
+    name: str = Field(description="label")
+    type: str | None = Field(None, description="a key of line_types (single segment)")
+    length_m: Positive | None = Field(None, description="unstretched length [m]")
+    segments: list[SegmentSpec] | None = Field(None, description="segments from the anchor")
+    connectors: list[ConnectorSpec] = Field(default_factory=list,
+                                            description="one between each pair of segments")
     anchor_m: Point = Field(description="anchor (x, y, z) in earth axes [m]")
     fairlead_m: Point = Field(description="fairlead (x, y, z) [m] in body axes, or in "
                                           "turret axes when the case has a turret")
     friction: NonNegative = Field(0.0, description="seabed Coulomb friction coefficient [-]")
+
+    @model_validator(mode="after")
+    def _shape(self) -> MooringLineSpec:
+        single = self.type is not None or self.length_m is not None
+        if single == (self.segments is not None):
+            raise ValueError("give either type and length_m, or segments")
+        if single and (self.type is None or self.length_m is None):
+            raise ValueError("a single-segment line needs both type and length_m")
+        if self.segments is not None and len(self.connectors) != len(self.segments) - 1:
+            raise ValueError(f"{len(self.segments)} segments need {len(self.segments) - 1} "
+                             f"connectors, got {len(self.connectors)}")
+        return self
+
+    def types(self) -> list[str]:
+        """The line types this line uses."""
+        return [self.type] if self.segments is None else [sg.type for sg in self.segments]
 
 
 class TurretSpec(Strict):
@@ -82,7 +116,8 @@ class MooringCaseSpec(Strict):
     @model_validator(mode="after")
     def _types(self) -> MooringCaseSpec:
         for ln in self.lines:
-            if ln.type not in self.line_types:
-                raise ValueError(f"line {ln.name!r}: type {ln.type!r} is not in line_types "
-                                 f"({', '.join(self.line_types)})")
+            for t in ln.types():
+                if t not in self.line_types:
+                    raise ValueError(f"line {ln.name!r}: type {t!r} is not in line_types "
+                                     f"({', '.join(self.line_types)})")
         return self

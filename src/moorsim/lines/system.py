@@ -21,12 +21,17 @@ from ..errors import CaseError, ConvergenceError
 from ..physics.catenary import CatenaryResult, catenary
 from . import loads_kernel
 from .linetypes import LineType
+from .multiseg import Connector, Segment, multisegment_stiffness, solve_multisegment
 
 
 @dataclass(frozen=True)
 class MooringLine:
     """One line: type, unstretched length [m], earth anchor (x, y, z) [m], fairlead
-    (x, y, z) [m] on the hull (body axes) or on the turret (turret axes), seabed friction."""
+    (x, y, z) [m] on the hull (body axes) or on the turret (turret axes), seabed friction.
+
+    A multi-segment line gives ``segments`` (anchor to fairlead) and the ``connectors``
+    between them; ``line_type`` is then its first segment's type and ``length`` the total.
+    """
 
     name: str
     line_type: LineType
@@ -34,6 +39,15 @@ class MooringLine:
     anchor: tuple[float, float, float]
     fairlead: tuple[float, float, float]
     friction: float = 0.0
+    segments: tuple[Segment, ...] | None = None
+    connectors: tuple[Connector, ...] = ()
+
+    @classmethod
+    def multisegment(cls, name, segments, connectors, anchor, fairlead, friction=0.0):
+        """A line of several segments joined by connectors (clumps, buoys)."""
+        segs = tuple(segments)
+        return cls(name, segs[0].line_type, sum(sg.length for sg in segs), tuple(anchor),
+                   tuple(fairlead), friction, segs, tuple(connectors))
 
 
 @dataclass(frozen=True)
@@ -74,6 +88,9 @@ class MooringSystem:
         height = a["anchor"][:, 2] + self.depth
         a["cb"] = np.where(height <= 1e-9, [ln.friction for ln in self.lines], -height)
         a["names"] = np.array([ln.name for ln in self.lines])
+        a["multi"] = np.array([ln.segments is not None for ln in self.lines], bool)
+        a["mbl"] = np.array([min(sg.line_type.mbl for sg in ln.segments) if ln.segments
+                             else ln.line_type.mbl for ln in self.lines])
         self._check_reach()
 
     def _check_reach(self) -> None:
@@ -84,7 +101,10 @@ class MooringSystem:
         fair = a["fair"].copy()
         fair[:, :2] += centre
         chord = np.linalg.norm(fair - a["anchor"], axis=1)
-        reach = a["L"] * (1.0 + a["mbl"] / a["ea"])
+        reach = np.array([sum(sg.length * (1 + sg.line_type.mbl / sg.line_type.ea)
+                              for sg in ln.segments) if ln.segments else
+                          ln.length * (1 + ln.line_type.mbl / ln.line_type.ea)
+                          for ln in self.lines])
         for name, c, r in zip(a["names"], chord, reach, strict=True):
             if c > r:
                 raise CaseError(f"line {str(name)!r}: too short: the anchor is {c:.2f} m from its "
@@ -128,18 +148,74 @@ def line_loads(ms: MooringSystem, q) -> LineLoads:
     tpos = np.zeros(2) if ms.turret is None else np.asarray(ms.turret.position, float)
     total, jac = np.empty(n), np.empty((n, n))
     pos, res, k = np.empty((m, 3)), np.empty((m, 5)), np.empty((m, 2, 2))
-    worst = loads_kernel.loads(q, mode, tpos, a["anchor"], a["fair"], a["L"], a["ea"],
-                               a["w"], a["cb"], total, jac, pos, res, k)
-    if worst < 0 or not np.all(np.isfinite(res)):
-        d = pos[:, :2] - a["anchor"][:, :2]
-        catenary(np.hypot(d[:, 0], d[:, 1]), pos[:, 2] - a["anchor"][:, 2], a["L"], a["ea"],
-                 a["w"], a["cb"], names=a["names"])  # raises with the line named
+    single = ~a["multi"]
+    sub = {k: np.ascontiguousarray(a[k][single]) for k in ("anchor", "fair", "L", "ea", "w",
+                                                            "cb")}
+    ps, rs, ks = np.empty((int(single.sum()), 3)), np.empty((int(single.sum()), 5)), \
+        np.empty((int(single.sum()), 2, 2))
+    worst = loads_kernel.loads(q, mode, tpos, sub["anchor"], sub["fair"], sub["L"], sub["ea"],
+                               sub["w"], sub["cb"], total, jac, ps, rs, ks)
+    if worst < 0 or not np.all(np.isfinite(rs)):
+        d = ps[:, :2] - sub["anchor"][:, :2]
+        catenary(np.hypot(d[:, 0], d[:, 1]), ps[:, 2] - sub["anchor"][:, 2], sub["L"],
+                 sub["ea"], sub["w"], sub["cb"], names=a["names"][single])  # names the line
+    pos[single], res[single], k[single] = ps, rs, ks
+    for i in np.flatnonzero(a["multi"]):
+        pos[i], res[i], k[i] = _add_multisegment(ms, ms.lines[i], q, mode, tpos, total, jac)
     cat = CatenaryResult(res[:, 0], res[:, 1], res[:, 2], res[:, 3], res[:, 4],
                          np.zeros(m, dtype=int), k)
     d = pos[:, :2] - a["anchor"][:, :2]
     u = d / np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-300)[:, None]
     forces = np.column_stack([-cat.HF * u[:, 0], -cat.HF * u[:, 1], -cat.VF])
     return LineLoads(pos, cat, forces, total, jac)
+
+
+def _add_multisegment(ms: MooringSystem, line: MooringLine, q, mode, tpos, total, jac):
+    """Add one multi-segment line's loads and Jacobian (same algebra as the kernel)."""
+    x, y, psi = q[0], q[1], q[2]
+    c, s = np.cos(psi), np.sin(psi)
+    fx, fy, fz = line.fairlead
+    if mode == 0:
+        lever = np.array([c * fx - s * fy, s * fx + c * fy])
+        arm, local = lever, np.zeros(2)
+    else:
+        theta = q[3] if mode == 2 else psi
+        ct, st = np.cos(theta), np.sin(theta)
+        centre = np.array([c * tpos[0] - s * tpos[1], s * tpos[0] + c * tpos[1]])
+        local = np.array([ct * fx - st * fy, st * fx + ct * fy])
+        lever = centre + local
+        arm = centre if mode == 2 else lever
+    pos = np.array([x + lever[0], y + lever[1], fz])
+    d = pos[:2] - np.asarray(line.anchor[:2])
+    xf = float(np.hypot(*d))
+    u = d / xf if xf > 0 else np.array([1.0, 0.0])
+    args = (line.segments, line.connectors, xf, line.anchor[2], fz, ms.depth, line.friction,
+            ms.rho, ms.g)
+    sol = solve_multisegment(*args, name=line.name)
+    kk = multisegment_stiffness(*args, base=sol)
+    hf = sol.HF
+    fh = -hf * u
+    lat = hf / xf if xf > 0 else 0.0
+    kh = kk[0, 0] * np.outer(u, u) + lat * (np.eye(2) - np.outer(u, u))
+    n = total.size
+    dp = np.zeros((2, n))
+    dp[:, 0], dp[:, 1] = (1.0, 0.0), (0.0, 1.0)
+    dp[:, 2] = (-arm[1], arm[0]) if mode == 2 else (-lever[1], lever[0])
+    if mode == 2:
+        dp[:, 3] = (-local[1], local[0])
+    dforce = -kh @ dp
+    total[:2] += fh
+    total[2] += arm[0] * fh[1] - arm[1] * fh[0]
+    jac[:2] += dforce
+    darm = np.zeros((2, n))
+    darm[:, 2] = (-arm[1], arm[0])
+    jac[2] += darm[0] * fh[1] - darm[1] * fh[0] + arm[0] * dforce[1] - arm[1] * dforce[0]
+    if mode == 2:
+        total[3] += local[0] * fh[1] - local[1] * fh[0]
+        dloc = np.zeros((2, n))
+        dloc[:, 3] = (-local[1], local[0])
+        jac[3] += dloc[0] * fh[1] - dloc[1] * fh[0] + local[0] * dforce[1] - local[1] * dforce[0]
+    return pos, np.array([sol.HF, sol.VF, sol.HA, sol.VA, sol.LBot]), kk
 
 
 @dataclass(frozen=True)

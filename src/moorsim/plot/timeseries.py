@@ -104,7 +104,7 @@ def plot_statics(ds: xr.Dataset, out: Path) -> list[Path]:
         plan.plot(*ds.anchor.values[i, :2], "kv")
     fair = ds.fairlead.values
     plan.plot(fair[:, 0], fair[:, 1], "r.", ms=8)
-    plan.set_aspect("equal")
+    plan.set_aspect("equal", adjustable="datalim")
     plan.set_xlabel("x [m]")
     plan.set_ylabel("y [m]")
     plan.set_title("plan view (anchors v, fairleads .)", fontsize=9)
