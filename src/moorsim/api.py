@@ -36,6 +36,15 @@ def load_mooring(name_or_path: str, overrides: list[str] | None = None):
     from .io.mooring_case import to_mooring, validate_mooring
     from .io.mooring_schema import MooringCaseSpec
 
+    if is_moordyn(name_or_path):
+        from .io.moordyn import read_moordyn
+        from .io.mooring_case import MooringCase
+
+        if overrides:
+            raise CaseError("--set does not apply to a MoorDyn file; convert it with "
+                            "'moorsim export' or edit the file")
+        system = read_moordyn(name_or_path)
+        return MooringCase(Path(name_or_path).stem, system, (0.0, 0.0, 0.0), None), ""
     raw = casefile.read_raw(name_or_path)
     if raw.get("kind") != "mooring":
         raise CaseError(f"case {name_or_path!r} is a single point mooring case; this command "
@@ -43,6 +52,15 @@ def load_mooring(name_or_path: str, overrides: list[str] | None = None):
     raw = casefile.apply_overrides(raw, overrides, MooringCaseSpec)
     spec = validate_mooring(raw, f"case {name_or_path}")
     return to_mooring(spec), casefile.case_hash(spec)
+
+
+def is_moordyn(name_or_path: str) -> bool:
+    """True for an existing file that looks like a MoorDyn input file."""
+    path = Path(name_or_path)
+    if not path.is_file() or path.suffix in (".yaml", ".yml"):
+        return False
+    head = path.read_text(errors="replace")[:4000].upper()
+    return "LINE TYPES" in head or "LINE DICTIONARY" in head
 
 
 def parse_initial(text: str):

@@ -26,8 +26,9 @@ app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_
 out = Console(width=None if sys.stdout.isatty() else 200)
 err = Console(stderr=True)
 
-CaseArg = Annotated[str, typer.Argument(help="bundled case name (see 'moorsim cases') "
-                                             "or path to a YAML case file")]
+CaseArg = Annotated[str, typer.Argument(help="bundled case name (see 'moorsim cases'), "
+                                             "path to a YAML case file, or (mooring "
+                                             "commands) a MoorDyn input file")]
 SetOpt = Annotated[list[str] | None, typer.Option(
     "--set", help="override a case field: dotted.key=value (repeatable)")]
 
@@ -233,6 +234,18 @@ def statics(case: CaseArg, set_: SetOpt = None,
     if output is not None:
         write_dataset(ds, output)
         out.print(f"wrote {output}")
+
+
+@app.command()
+def export(case: CaseArg, output: Annotated[Path, typer.Option(
+               "-o", "--output", help="MoorDyn input file to write")],
+           set_: SetOpt = None) -> None:
+    """Write a mooring case (or a MoorDyn file read back) as a MoorDyn v2 input file."""
+    from .io.moordyn import write_moordyn
+
+    mooring, _ = api.load_mooring(case, set_)
+    write_moordyn(mooring.system, output, title=mooring.name)
+    out.print(f"wrote {output}")
 
 
 @app.command()

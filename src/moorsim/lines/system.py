@@ -257,7 +257,11 @@ def solve_statics(ms: MooringSystem, external=(0.0, 0.0, 0.0), q0=None, tol: flo
         scale = max(float(loads.catenary.fairlead_tension.max()), np.abs(ext).max(), 1.0)
         step = np.linalg.lstsq(loads.jacobian / weights[:, None], -res / weights,
                                rcond=1e-12)[0]
-        if np.all(np.abs(res) <= tol * scale * weights) and np.max(np.abs(step[:2])) < 1e-10:
+        small = np.abs(res) <= tol * scale * weights
+        # converged: the residual is small and the step too, or the residual is at
+        # rounding level (a slack line leaves the position undetermined: singular K)
+        if np.all(small) and (np.max(np.abs(step[:2])) < 1e-10 or np.all(
+                np.abs(res) <= 1e-12 * scale * weights)):
             return StaticResult(q, loads, -loads.jacobian, it)
         norm = np.linalg.norm(res / weights)
         lam = 1.0
