@@ -1,0 +1,84 @@
+"""Quasi-static drag of mooring lines moving through the water.
+
+A documented engineering model after the "nonlinear drag" of Garza-Rios, Bernitsas &
+Nishimoto (1997) for turret legs: when the fairlead moves relative to the water with
+velocity ``V`` (vessel velocity at the fairlead minus the current), the suspended part of
+the line is taken to move with it in proportion to the arc length from its lower end
+(touchdown point, or anchor when fully suspended): ``v(s) = V (s - s0)/(L - s0)``; the part
+on the seabed stays still. Each element of length ``ds`` feels the Morison drag
+
+    f = -rho/2 d [Cd_n |v_n| v_n + pi Cd_t |v_t| v_t]        [N/m]
+
+split into the components normal (``v_n``) and tangential (``v_t``) to the local line
+direction, with ``d`` the drag (volume-equivalent) diameter. The resultant over the line is
+carried to the fairlead, a conservative choice (a share factor < 1 can be given). The
+model adds damping to slow motions; it is off unless a simulation asks for it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def line_drag(points: np.ndarray, suspended_from: float, velocity, d: float, cd_n: float,
+              cd_t: float = 0.0, rho: float = 1025.0, share: float = 1.0) -> np.ndarray:
+    """Drag force [N] (x, y, z) on the fairlead of one line.
+
+    ``points`` (n, 3): the line from anchor to fairlead [m]; ``suspended_from``: arc length
+    [m] where the suspended part starts (0 if none lies on the seabed); ``velocity``: the
+    fairlead's velocity relative to the water [m/s].
+    """
+    pts = np.asarray(points, float)
+    seg = np.diff(pts, axis=0)
+    ds = np.linalg.norm(seg, axis=1)
+    s = np.concatenate([[0.0], np.cumsum(ds)])
+    total = s[-1]
+    mid = 0.5 * (s[:-1] + s[1:])
+    span = max(total - suspended_from, 1e-12)
+    weight = np.clip((mid - suspended_from) / span, 0.0, 1.0)
+    t = seg / np.where(ds > 0, ds, 1.0)[:, None]
+    v = weight[:, None] * np.asarray(velocity, float)[None, :]
+    vt = np.sum(v * t, axis=1)[:, None] * t
+    vn = v - vt
+    f = -0.5 * rho * d * (cd_n * np.linalg.norm(vn, axis=1)[:, None] * vn
+                          + np.pi * cd_t * np.linalg.norm(vt, axis=1)[:, None] * vt)
+    return share * np.sum(f * ds[:, None], axis=0)
+
+
+def system_drag(ms, loads, q, velocity, current=(0.0, 0.0), share: float = 1.0) -> np.ndarray:
+    """Drag of every line on the vessel: horizontal force and yaw moment (Fx, Fy, Mz).
+
+    ``loads`` from :func:`moorsim.lines.system.line_loads` at state ``q``; ``velocity``
+    = (dx/dt, dy/dt, dpsi/dt) of the vessel [m/s, rad/s]; ``current`` earth (x, y) [m/s].
+    Line shapes follow the solved catenaries (multi-segment lines as straight chords).
+    """
+    from ..physics.catenary_shape import shape
+
+    a = ms.arrays()
+    cat = loads.catenary
+    x, y = q[0], q[1]
+    out = np.zeros(3)
+    for i, line in enumerate(ms.lines):
+        anchor, fair = a["anchor"][i], loads.fairleads[i]
+        arm = fair[:2] - np.array([x, y])
+        v_fair = np.array([velocity[0] - velocity[2] * arm[1] - current[0],
+                           velocity[1] + velocity[2] * arm[0] - current[1], 0.0])
+        d = fair[:2] - anchor[:2]
+        xf = float(np.hypot(*d))
+        u = d / xf if xf > 0 else np.array([1.0, 0.0])
+        if line.segments is None:
+            from ..physics.catenary import catenary
+
+            prof = int(catenary(xf, fair[2] - anchor[2], a["L"][i], a["ea"][i], a["w"][i],
+                                a["cb"][i]).profile)
+            s, z = shape(prof, cat.HF[i], cat.VF[i], cat.HA[i], cat.VA[i], cat.LBot[i],
+                         a["L"][i], a["ea"][i], a["w"][i], a["cb"][i], xf, fair[2] - anchor[2])
+        else:
+            s, z = np.linspace(0.0, xf, 30), np.linspace(0.0, fair[2] - anchor[2], 30)
+        pts = np.column_stack([anchor[0] + s * u[0], anchor[1] + s * u[1], anchor[2] + z])
+        lt = line.line_type
+        f = line_drag(pts, float(cat.LBot[i]), v_fair, lt.d_vol, lt.cd_normal, lt.cd_axial,
+                      ms.rho, share)
+        out[:2] += f[:2]
+        out[2] += arm[0] * f[1] - arm[1] * f[0]
+    return out

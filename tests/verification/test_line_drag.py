@@ -1,0 +1,54 @@
+"""Quasi-static line drag: closed form for a straight line, scaling and direction."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from moorsim.lines.drag import line_drag
+
+
+def test_straight_line_moving_sideways_matches_closed_form():
+    # a straight line from (0,0,0) to (0,0,L) moving sideways: v(s) = V s/L, normal drag
+    # rho/2 d Cd (V s/L)^2 integrates to rho/2 d Cd V^2 L/3
+    L, V, d, cd = 100.0, 1.5, 0.2, 1.2
+    pts = np.column_stack([np.zeros(2001), np.zeros(2001), np.linspace(0, L, 2001)])
+    f = line_drag(pts, 0.0, (V, 0.0, 0.0), d, cd)
+    assert f[0] == pytest.approx(-0.5 * 1025 * d * cd * V**2 * L / 3, rel=1e-6)
+    assert abs(f[1]) < 1e-9 and abs(f[2]) < 1e-9
+
+
+def test_tangential_drag_and_seabed_part():
+    L, V, d = 100.0, 2.0, 0.1
+    pts = np.column_stack([np.linspace(0, L, 1001), np.zeros(1001), np.zeros(1001)])
+    axial = line_drag(pts, 0.0, (V, 0.0, 0.0), d, 1.2, cd_t=0.05)
+    assert axial[0] == pytest.approx(-0.5 * 1025 * d * np.pi * 0.05 * V**2 * L / 3, rel=1e-5)
+    # only the last 40 m hang: the same velocity profile over 40 m
+    part = line_drag(pts, 60.0, (V, 0.0, 0.0), d, 1.2, cd_t=0.05)
+    assert part[0] == pytest.approx(axial[0] * 0.4, rel=1e-3)
+
+
+def test_drag_opposes_motion_and_scales_with_velocity_squared():
+    pts = np.column_stack([np.linspace(0, 300, 301), np.zeros(301),
+                           -200 + 200 * (np.linspace(0, 1, 301) ** 2)])
+    f1 = line_drag(pts, 50.0, (0.0, 1.0, 0.0), 0.15, 1.3, 0.05)
+    f2 = line_drag(pts, 50.0, (0.0, 2.0, 0.0), 0.15, 1.3, 0.05)
+    assert f1[1] < 0 and np.allclose(f2, 4 * f1)
+    assert np.allclose(line_drag(pts, 50.0, (0.0, 0.0, 0.0), 0.15, 1.3), 0.0)
+
+
+def test_system_drag_damps_vessel_motion():
+    from moorsim import api
+    from moorsim.lines.drag import system_drag
+    from moorsim.lines.system import line_loads
+
+    mooring, _ = api.load_mooring("spread3-chain-200m")
+    q = np.zeros(3)
+    loads = line_loads(mooring.system, q)
+    surge = system_drag(mooring.system, loads, q, (1.0, 0.0, 0.0))
+    assert surge[0] < 0  # opposes the motion
+    assert np.allclose(system_drag(mooring.system, loads, q, (2.0, 0.0, 0.0)), 4 * surge)
+    yaw = system_drag(mooring.system, loads, q, (0.0, 0.0, 0.01))
+    assert yaw[2] < 0
+    # moving with the current: no relative velocity, no drag
+    assert np.allclose(system_drag(mooring.system, loads, q, (0.5, 0.2, 0.0), (0.5, 0.2)), 0)
