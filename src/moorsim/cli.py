@@ -210,11 +210,45 @@ def lines(case: CaseArg, set_: SetOpt = None) -> None:
     out.print(table)
 
 
+def _statics6(case: str, set_: list[str] | None) -> None:
+    from .lines.statics6 import solve_statics6
+
+    mooring, _ = api.load_mooring(case, set_)
+    hs = mooring.spec.hydrostatics if mooring.spec is not None else None
+    if hs is None:
+        raise MoorsimError(f"case {case!r}: 6-DOF statics needs a 'hydrostatics' block "
+                           "(c33_Npm, c44_Nmprad, c55_Nmprad)")
+    c = np.zeros((6, 6))
+    c[2, 2], c[3, 3], c[4, 4] = hs.c33_Npm, hs.c44_Nmprad, hs.c55_Nmprad
+    c[2, 4] = c[4, 2] = hs.c35_Nprad
+    fx, fy, mz = mooring.load
+    res = solve_statics6(mooring.system, c, np.array([fx, fy, 0.0, 0.0, 0.0, mz]))
+    out.print(f"[bold]{mooring.name}[/]: 6-DOF equilibrium ({res.iterations} Newton steps)")
+    for n, v, unit in zip(("x", "y", "z", "roll", "pitch", "yaw"), res.q,
+                          ("m", "m", "m", "deg", "deg", "deg"), strict=True):
+        out.print(f"  {n:6s} = {np.degrees(v) if unit == 'deg' else v:14.6f} {unit}")
+    table = Table(title="stiffness K = -dF/dq (mooring and hydrostatics)")
+    names = ("x", "y", "z", "roll", "pitch", "yaw")
+    table.add_column("")
+    for n in names:
+        table.add_column(n, justify="right")
+    for i, n in enumerate(names):
+        table.add_row(n, *(f"{v:.3e}" for v in res.stiffness[i]))
+    out.print(table)
+
+
 @app.command()
 def statics(case: CaseArg, set_: SetOpt = None,
             output: Annotated[Path | None, typer.Option("-o", "--output",
-                                                        help="write NetCDF")] = None) -> None:
+                                                        help="write NetCDF")] = None,
+            dof: Annotated[int, typer.Option(help="3 (horizontal) or 6 (with the case's "
+                                                  "hydrostatics)")] = 3) -> None:
     """Static equilibrium of a moored vessel under its steady load, and the stiffness."""
+    if dof not in (3, 6):
+        raise MoorsimError(f"--dof {dof} is not allowed; use 3 or 6")
+    if dof == 6:
+        _statics6(case, set_)
+        return
     ds, mooring = _statics(case, set_)
     q = ds.position.values
     names = [str(d) for d in ds.dof.values]

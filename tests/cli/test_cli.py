@@ -115,3 +115,11 @@ def test_bad_mooring_input_one_line_exit_2(args, fragment):
     assert res.returncode == 2
     assert fragment in res.stderr and "Traceback" not in res.stderr
     assert len(res.stderr.strip().splitlines()) == 1
+
+
+def test_six_dof_statics():
+    res = run("statics", "spread3-chain-200m", "--dof", "6")
+    assert res.returncode == 0, res.stderr
+    assert "roll" in res.stdout and "pitch" in res.stdout
+    bad = run("statics", "turret4-chain-200m", "--dof", "6")
+    assert bad.returncode == 2 and "needs a 'hydrostatics' block" in bad.stderr

@@ -16,3 +16,7 @@ loads:
   force_N: 2.0224e5              # 2.0e5 N along x and 3.0e4 N along y
   direction_deg: 8.5308
   moment_Nm: 1.0e6
+hydrostatics:                    # a 5000 m^2 waterplane, GM_T 40 m and GM_L 975 m at 5125 t
+  c33_Npm: 5.0259e7
+  c44_Nmprad: 2.0e9
+  c55_Nmprad: 5.0e10

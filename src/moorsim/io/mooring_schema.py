@@ -97,6 +97,15 @@ class SteadyLoadSpec(Strict):
     moment_Nm: float = Field(0.0, description="yaw moment about the CG [N m]")
 
 
+class HydrostaticsSpec(Strict):
+    """Linear hydrostatic restoring of the hull about its reference point (6-DOF statics)."""
+
+    c33_Npm: Positive = Field(description="heave stiffness rho g A_wp [N/m]")
+    c44_Nmprad: Positive = Field(description="roll stiffness rho g V GM_T [N m/rad]")
+    c55_Nmprad: Positive = Field(description="pitch stiffness rho g V GM_L [N m/rad]")
+    c35_Nprad: float = Field(0.0, description="heave-pitch coupling [N/rad] (= C53 [N m/m])")
+
+
 class MooringCaseSpec(Strict):
     """A vessel moored by catenary lines (spread or turret)."""
 
@@ -110,6 +119,8 @@ class MooringCaseSpec(Strict):
     line_types: dict[str, LineTypeSpec] = Field(description="line types by name")
     lines: list[MooringLineSpec] = Field(min_length=1, description="the mooring lines")
     turret: TurretSpec | None = Field(None, description="turret; omit for spread mooring")
+    hydrostatics: HydrostaticsSpec | None = Field(
+        None, description="hull hydrostatics; needed for 'moorsim statics --dof 6'")
     loads: SteadyLoadSpec = Field(default_factory=SteadyLoadSpec,
                                   description="steady load for the static equilibrium")
 

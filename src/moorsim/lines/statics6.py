@@ -1,0 +1,102 @@
+"""Six-degree-of-freedom static equilibrium of a moored vessel with hydrostatic stiffness.
+
+State ``q = (x, y, z, roll, pitch, yaw)`` of the vessel's reference point (earth, at the
+still-water plane when free-floating) and its Euler angles (z-y-x: yaw, then pitch, then
+roll). Fairleads move rigidly with the hull; every line gives its 3-D fairlead force
+(horizontal and vertical catenary tensions). The hull adds the linear hydrostatic restoring
+force ``-C (q - q_float)`` about the reference point, with ``C`` a 6x6 matrix [N/m, N m/rad]
+(heave, roll, pitch terms; ``C33 = rho g A_wp``, ``C44 = rho g V GM_T``,
+``C55 = rho g V GM_L``), so that the vessel floats at ``q_float`` with no moorings and no
+load. Turrets are treated as locked in 6 DOF.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import CaseError, ConvergenceError
+from ..physics.catenary import catenary
+from .system import MooringSystem
+
+
+def rotation(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """Body-to-earth rotation matrix R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    cr, sr, cp, sp, cy, sy = (np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch),
+                              np.cos(yaw), np.sin(yaw))
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                     [-sp, cp * sr, cp * cr]])
+
+
+@dataclass(frozen=True)
+class Statics6Result:
+    """Equilibrium state (6,), mooring load (6,) at it, stiffness K = -dF/dq (6, 6)."""
+
+    q: np.ndarray
+    mooring_load: np.ndarray
+    stiffness: np.ndarray
+    iterations: int
+
+
+def mooring_load6(ms: MooringSystem, q) -> np.ndarray:
+    """Force (3) and moment (3) of all lines on the vessel about its reference point."""
+    a = ms.arrays()
+    q = np.asarray(q, float)
+    rot = rotation(*q[3:])
+    local = a["fair"].copy()
+    if ms.turret is not None:
+        local[:, :2] += np.asarray(ms.turret.position)
+    arm = local @ rot.T
+    pos = q[:3] + arm
+    d = pos[:, :2] - a["anchor"][:, :2]
+    xf = np.hypot(d[:, 0], d[:, 1])
+    u = d / np.maximum(xf, 1e-300)[:, None]
+    cat = catenary(xf, pos[:, 2] - a["anchor"][:, 2], a["L"], a["ea"], a["w"], a["cb"],
+                   names=a["names"])
+    f = np.column_stack([-cat.HF * u[:, 0], -cat.HF * u[:, 1], -cat.VF])
+    return np.concatenate([f.sum(axis=0), np.cross(arm, f).sum(axis=0)])
+
+
+def solve_statics6(ms: MooringSystem, hydrostatic: np.ndarray, external=None,
+                   q_float=None, q0=None, tol: float = 1e-9,
+                   max_iter: int = 60) -> Statics6Result:
+    """Equilibrium: mooring load + external load - C (q - q_float) = 0, by Newton with a
+    central-difference Jacobian (steps 1e-6 m and 1e-8 rad)."""
+    c = np.asarray(hydrostatic, float)
+    if c.shape != (6, 6):
+        raise CaseError(f"hydrostatic stiffness must be 6x6, got shape {c.shape}")
+    if c[2, 2] <= 0 or c[3, 3] <= 0 or c[4, 4] <= 0:
+        raise CaseError("hydrostatic stiffness: C33, C44 and C55 must be > 0 (a vessel "
+                        "without heave, roll or pitch restoring has no 6-DOF equilibrium)")
+    ext = np.zeros(6) if external is None else np.asarray(external, float)
+    q_float = np.zeros(6) if q_float is None else np.asarray(q_float, float)
+    q = np.array(q_float if q0 is None else q0, float)
+    steps = np.array([1e-6, 1e-6, 1e-6, 1e-8, 1e-8, 1e-8])
+
+    def total(x):
+        return mooring_load6(ms, x) + ext - c @ (x - q_float)
+
+    size = max(np.abs(ms.arrays()["anchor"][:, :2]).max(), 1.0)
+    weights = np.array([1.0, 1.0, 1.0, size, size, size])
+    for it in range(1, max_iter + 1):
+        r = total(q)
+        jac = np.empty((6, 6))
+        for k in range(6):
+            h = np.zeros(6)
+            h[k] = steps[k]
+            jac[:, k] = (total(q + h) - total(q - h)) / (2 * steps[k])
+        step = np.linalg.solve(jac, -r)
+        scale = max(np.abs(mooring_load6(ms, q)).max(), np.abs(ext).max(), 1.0)
+        if np.all(np.abs(r) <= tol * scale * weights) and np.max(np.abs(step[:3])) < 1e-9:
+            return Statics6Result(q, mooring_load6(ms, q), -jac, it)
+        lam = 1.0
+        while lam > 1e-4:
+            trial = q + lam * step
+            if np.linalg.norm(total(trial) / weights) < np.linalg.norm(r / weights):
+                break
+            lam *= 0.5
+        q = q + lam * step
+    raise ConvergenceError(f"6-DOF static equilibrium not found in {max_iter} Newton steps "
+                           f"(residual {total(q)})")

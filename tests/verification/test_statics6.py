@@ -1,0 +1,58 @@
+"""Six-DOF statics with hydrostatic stiffness."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from moorsim import CaseError, api
+from moorsim.lines.statics6 import mooring_load6, rotation, solve_statics6
+from moorsim.lines.system import solve_statics
+
+
+@pytest.fixture(scope="module")
+def spread():
+    mooring, _ = api.load_mooring("spread3-chain-200m")
+    return mooring
+
+
+def test_rotation_is_proper():
+    r = rotation(0.1, -0.2, 0.7)
+    assert np.allclose(r @ r.T, np.eye(3)) and np.linalg.det(r) == pytest.approx(1.0)
+    assert np.allclose(rotation(0, 0, 0.3)[:2, :2], [[np.cos(0.3), -np.sin(0.3)],
+                                                      [np.sin(0.3), np.cos(0.3)]])
+
+
+def test_equilibrium_balances_loads_and_sinks_by_the_vertical_pull(spread):
+    c = np.diag([0.0, 0.0, 1025 * 9.80665 * 5000, 2e9, 5e10, 0.0])
+    ext = np.array([spread.load[0], spread.load[1], 0.0, 0.0, 0.0, spread.load[2]])
+    res = solve_statics6(spread.system, c, ext)
+    total = res.mooring_load + ext - c @ res.q
+    assert np.abs(total[:3]).max() < 1e-3 and np.abs(total[3:]).max() < 1.0
+    assert res.q[2] == pytest.approx(res.mooring_load[2] / c[2, 2], rel=1e-9)
+    assert res.q[2] < 0  # the lines pull the hull down
+
+
+def test_stiff_hydrostatics_recover_the_horizontal_solution(spread):
+    c = np.diag([0.0, 0.0, 1e16, 1e18, 1e18, 0.0])
+    ext = np.array([spread.load[0], spread.load[1], 0.0, 0.0, 0.0, spread.load[2]])
+    six = solve_statics6(spread.system, c, ext)
+    three = solve_statics(spread.system, spread.load)
+    assert np.allclose(six.q[[0, 1, 5]], three.q, atol=1e-7)
+    assert np.abs(six.q[2:5]).max() < 1e-9
+
+
+def test_6dof_load_is_the_3dof_load_when_level(spread):
+    from moorsim.lines.system import line_loads
+
+    q = np.array([1.0, -2.0, 0.0, 0.0, 0.0, 0.05])
+    six = mooring_load6(spread.system, q)
+    three = line_loads(spread.system, q[[0, 1, 5]]).total
+    assert np.allclose(six[[0, 1, 5]], three, rtol=1e-12, atol=1e-6)
+
+
+def test_bad_hydrostatics(spread):
+    with pytest.raises(CaseError, match="must be 6x6"):
+        solve_statics6(spread.system, np.eye(3))
+    with pytest.raises(CaseError, match="C33, C44 and C55 must be > 0"):
+        solve_statics6(spread.system, np.zeros((6, 6)))
