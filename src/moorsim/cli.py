@@ -150,10 +150,16 @@ def simulate(case: CaseArg, set_: SetOpt = None,
                       "'from_equilibrium=1,dpsi_deg=3'")] = None,
              output: Annotated[Path | None, typer.Option("-o", "--output",
                                                          help="write NetCDF")] = None,
-             plot: Annotated[bool, typer.Option(help="also write PNG plots")] = False) -> None:
-    """Time simulation with error control, events and a verdict on the long-run behaviour."""
+             plot: Annotated[bool, typer.Option(help="also write PNG plots")] = False,
+             drag: Annotated[bool, typer.Option(help="mooring cases: quasi-static line "
+                                                     "drag on")] = False) -> None:
+    """Time simulation with error control, events and a verdict on the long-run behaviour
+    (a mooring case: free motions from an offset equilibrium, line drag with --drag)."""
     from .analysis.simulate import simulate as run
 
+    if api.is_moordyn(case) or casefile.case_kind(case) == "mooring":
+        _simulate_mooring(case, set_, t_end, initial, output, drag)
+        return
     loaded = api.load(case, set_)
     init = api.parse_initial(initial) if initial else None
     if t_end_nd is not None:
@@ -171,6 +177,24 @@ def simulate(case: CaseArg, set_: SetOpt = None,
 
         for png in plot_dataset(ds, path):
             out.print(f"wrote {png}")
+
+
+def _simulate_mooring(case, set_, t_end, initial, output, drag) -> None:
+    from .analysis.moored import simulate_mooring
+
+    mooring, digest = api.load_mooring(case, set_)
+    offsets = {}
+    for item in filter(None, (s.strip() for s in (initial or "").split(","))):
+        key, _, value = item.partition("=")
+        if key not in ("dx_m", "dy_m", "dpsi_deg"):
+            raise MoorsimError(f"--initial {item!r}: a mooring case takes dx_m, dy_m, dpsi_deg "
+                               "(offsets from the static equilibrium)")
+        offsets[key] = float(value)
+    ds = simulate_mooring(mooring, t_end or 1800.0, offsets, drag, digest)
+    path = output or api.default_output(mooring.name, "simulation")
+    write_dataset(ds, path)
+    out.print(f"[bold]{mooring.name}[/]: simulated {float(ds.time[-1]):.0f} s "
+              f"(drag {'on' if drag else 'off'}); wrote {path}")
 
 
 def _with_progress(job, label: str):

@@ -123,3 +123,13 @@ def test_six_dof_statics():
     assert "roll" in res.stdout and "pitch" in res.stdout
     bad = run("statics", "turret4-chain-200m", "--dof", "6")
     assert bad.returncode == 2 and "needs a 'hydrostatics' block" in bad.stderr
+
+
+def test_simulate_a_mooring_case_with_drag(tmp_path):
+    out = tmp_path / "m.nc"
+    res = run("simulate", "spread3-chain-200m", "--initial", "dx_m=5", "--t-end", "300",
+              "--drag", "-o", str(out))
+    assert res.returncode == 0, res.stderr
+    assert "drag on" in res.stdout and out.exists()
+    bad = run("simulate", "spread3-chain-200m", "--initial", "x_m=5")
+    assert bad.returncode == 2 and "dx_m, dy_m, dpsi_deg" in bad.stderr

@@ -20,3 +20,9 @@ hydrostatics:                    # a 5000 m^2 waterplane, GM_T 40 m and GM_L 975
   c33_Npm: 5.0259e7
   c44_Nmprad: 2.0e9
   c55_Nmprad: 5.0e10
+hull:                            # for 'moorsim simulate' (illustrative 5125 t vessel)
+  mass_kg: 5.125e6
+  yaw_inertia_kgm2: 5.0e9
+  added_mass_surge_kg: 5.0e5
+  added_mass_sway_kg: 3.0e6
+  added_inertia_yaw_kgm2: 1.0e9

@@ -106,6 +106,19 @@ class HydrostaticsSpec(Strict):
     c35_Nprad: float = Field(0.0, description="heave-pitch coupling [N/rad] (= C53 [N m/m])")
 
 
+class HullSpec(Strict):
+    """Hull inertia and linear damping for time simulation (body axes)."""
+
+    mass_kg: Positive = Field(description="displacement mass [kg]")
+    yaw_inertia_kgm2: Positive = Field(description="yaw moment of inertia [kg m^2]")
+    added_mass_surge_kg: NonNegative = Field(0.0, description="surge added mass [kg]")
+    added_mass_sway_kg: NonNegative = Field(0.0, description="sway added mass [kg]")
+    added_inertia_yaw_kgm2: NonNegative = Field(0.0, description="yaw added inertia [kg m^2]")
+    damping_surge_Nspm: NonNegative = Field(0.0, description="surge damping [N s/m]")
+    damping_sway_Nspm: NonNegative = Field(0.0, description="sway damping [N s/m]")
+    damping_yaw_Nmsprad: NonNegative = Field(0.0, description="yaw damping [N m s/rad]")
+
+
 class MooringCaseSpec(Strict):
     """A vessel moored by catenary lines (spread or turret)."""
 
@@ -119,6 +132,8 @@ class MooringCaseSpec(Strict):
     line_types: dict[str, LineTypeSpec] = Field(description="line types by name")
     lines: list[MooringLineSpec] = Field(min_length=1, description="the mooring lines")
     turret: TurretSpec | None = Field(None, description="turret; omit for spread mooring")
+    hull: HullSpec | None = Field(None, description="inertia and damping; needed for "
+                                                    "'moorsim simulate' of a mooring case")
     hydrostatics: HydrostaticsSpec | None = Field(
         None, description="hull hydrostatics; needed for 'moorsim statics --dof 6'")
     loads: SteadyLoadSpec = Field(default_factory=SteadyLoadSpec,

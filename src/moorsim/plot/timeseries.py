@@ -124,6 +124,30 @@ def plot_statics(ds: xr.Dataset, out: Path) -> list[Path]:
     return [path]
 
 
+def plot_moored(ds: xr.Dataset, out: Path) -> list[Path]:
+    """Surge, sway, yaw and line tensions of a moored-vessel simulation."""
+    plt = _pyplot()
+    fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
+    t = ds.time.values
+    for ax, (name, label) in zip(axes[:3], (("x", "x [m]"), ("y", "y [m]"),
+                                            ("psi", "heading [rad]")), strict=True):
+        ax.plot(t, ds[name].values, lw=0.8)
+        ax.set_ylabel(label)
+    for i, name in enumerate(ds.line.values):
+        axes[3].plot(t, ds.fairlead_tension.values[:, i] / 1e3, lw=0.8, label=str(name))
+    axes[3].set_ylabel("fairlead tension [kN]")
+    axes[3].legend(fontsize=7)
+    axes[3].set_xlabel("time [s]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[0].set_title(f"{ds.attrs.get('case', '')}: moored-vessel motions", fontsize=9)
+    fig.tight_layout()
+    path = out.with_name(out.stem + "_timeseries.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [path]
+
+
 def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
     """Plot a result dataset by its kind (``analysis`` attribute); returns the PNG paths."""
     kind = ds.attrs.get("analysis")
@@ -133,5 +157,7 @@ def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
         return plot_stability(ds, Path(out))
     if kind == "statics":
         return plot_statics(ds, Path(out))
+    if kind == "simulate-mooring":
+        return plot_moored(ds, Path(out))
     raise ResultFileError(f"cannot plot a dataset of analysis {kind!r}; "
-                          "plottable: simulate, stability, equilibria, statics")
+                          "plottable: simulate, stability, equilibria, statics, simulate-mooring")
