@@ -9,22 +9,13 @@ eigenvectors, classification, as a dataset) costs less than 1/100 of one simulat
 
 from __future__ import annotations
 
-import statistics
 import sys
-import time
+
+from _timing import median_time
 
 from moorsim import api
 from moorsim.analysis.simulate import simulate
 from moorsim.analysis.stability import stability
-
-
-def _median_time(job, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        job()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
 
 
 def main(names: list[str]) -> int:
@@ -36,13 +27,13 @@ def main(names: list[str]) -> int:
         system = loaded.system
         stab = stability(system)  # warm caches (imports, compiled expansions)
         t75 = 75.0 * system.length_m / loaded.case.current.speed_mps
-        t_stab = _median_time(lambda s=system: stability(s), 20)
+        t_stab = median_time(lambda s=system: stability(s), 20)
         result = {}
 
         def run(s=system, st=stab, t=t75, out=result):
             out["ds"] = simulate(s, t_end_s=t, stab=st)
 
-        t_sim = _median_time(run, 3)
+        t_sim = median_time(run, 3)
         ratio = t_stab / t_sim
         worst = max(worst, ratio)
         print(f"{name:22s} {t_stab * 1e3:15.2f} {t_sim:23.3f} {ratio:8.4f}  "

@@ -13,11 +13,10 @@ from __future__ import annotations
 
 import contextlib
 import io
-import statistics
 import sys
-import time
 
 import numpy as np
+from _timing import median_time
 
 from moorsim.lines.linetypes import line_type
 from moorsim.lines.system import (
@@ -76,20 +75,11 @@ def moorpy_system(ms: MooringSystem):
     return mp, body
 
 
-def _time(job, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        job()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
-
-
 def compare(name: str, ms: MooringSystem) -> tuple[float, float]:
     q0 = np.zeros(3)  # the same start for both codes: at the origin, heading 0
     solve_statics(ms, LOAD, q0)  # warm the compiled kernels
     ours = solve_statics(ms, LOAD, q0)
-    t_ours = _time(lambda: solve_statics(ms, LOAD, q0), 200)
+    t_ours = median_time(lambda: solve_statics(ms, LOAD, q0), 200)
     mp, body = moorpy_system(ms)
 
     def run_moorpy():
@@ -97,7 +87,7 @@ def compare(name: str, ms: MooringSystem) -> tuple[float, float]:
         with contextlib.redirect_stdout(io.StringIO()):  # MoorPy prints its iterations
             mp.solveEquilibrium(tol=1e-10, maxIter=500)
 
-    t_mp = _time(run_moorpy, 5)
+    t_mp = median_time(run_moorpy, 5)
     theirs = body.r6[[0, 1, 5]]
     dpos = np.abs(ours.q[:2] - theirs[:2]).max()
     print(f"{name:8s} moorsim {t_ours * 1e3:8.3f} ms ({ours.iterations} Newton steps)   "

@@ -2,7 +2,8 @@
 
 For each of the six bundled SPM cases: all equilibria with eigenvalues and classification
 (the paper's Tables 1-2), a simulation from the case's initial condition showing the
-behaviour the paper reports, NetCDF results and PNG plots, and ``summary.md``.
+behaviour the paper reports, NetCDF results and PNG plots, and ``summary.md``; then the
+static equilibrium and line tensions of the bundled catenary mooring cases.
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 from rich.console import Console
 from rich.table import Table
 
@@ -67,11 +69,34 @@ def run_demo(out_dir: Path, console: Console, with_progress) -> None:
                       f"(paper: {PAPER[name]})")
         lines.append(f"| {name} | {sim.attrs['verdict_message']} | {PAPER[name]} | "
                      f"{', '.join(p.name for p in pngs)} |")
-    _summary(out_dir, rows, lines)
+    moor_lines = _moorings(out_dir, console)
+    _summary(out_dir, rows, lines, moor_lines)
     console.print(f"results in {out_dir}/ (summary.md, *.nc, *.png)")
 
 
-def _summary(out_dir: Path, rows, lines) -> None:
+MOORINGS = ("spread3-chain-200m", "turret4-chain-200m", "wang2007-spm-buoy-line")
+
+
+def _moorings(out_dir: Path, console: Console) -> list[str]:
+    """Static equilibrium, line tensions and plan/elevation plots of the mooring cases."""
+    from .analysis.statics import statics
+
+    rows = []
+    for name in MOORINGS:
+        mooring, digest = api.load_mooring(name)
+        ds = statics(mooring.system, mooring.load, mooring.name, digest)
+        path = write_dataset(ds, out_dir / f"{name}_statics.nc")
+        plot_dataset(ds, path)
+        q = ds.position.values
+        worst = float(ds.utilisation.max())
+        console.print(f"[bold]{name}[/]: equilibrium x {q[0]:.3f} m, y {q[1]:.3f} m, "
+                      f"heading {np.degrees(q[2]):.3f} deg; max utilisation {worst:.3f}")
+        rows.append(f"| {name} | {q[0]:.3f} | {q[1]:.3f} | {np.degrees(q[2]):.3f} | "
+                    f"{float(ds.fairlead_tension.max()) / 1e3:.1f} | {worst:.3f} |")
+    return rows
+
+
+def _summary(out_dir: Path, rows, lines, moor_lines) -> None:
     text = ["# moorsim demo: Bernitsas & Papoulias (1986) SPM cases", "",
             "## Critical points and stability", "",
             "| case | # | x/L | y/L | psi [rad] | l/L | T' | type | unstable modes |",
@@ -81,4 +106,7 @@ def _summary(out_dir: Path, rows, lines) -> None:
              f"{r['unstable_behaviour']} |" for n, r in rows]
     text += ["", "## Simulations", "", "| case | moorsim verdict | paper | plots |",
              "|---|---|---|---|", *lines, ""]
+    text += ["## Mooring statics", "", "| case | x [m] | y [m] | heading [deg] | "
+             "max fairlead tension [kN] | max utilisation |", "|---|---|---|---|---|---|",
+             *moor_lines, ""]
     (out_dir / "summary.md").write_text("\n".join(text))

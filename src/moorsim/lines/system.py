@@ -89,6 +89,9 @@ class MooringSystem:
         a["cb"] = np.where(height <= 1e-9, [ln.friction for ln in self.lines], -height)
         a["names"] = np.array([ln.name for ln in self.lines])
         a["multi"] = np.array([ln.segments is not None for ln in self.lines], bool)
+        single = ~a["multi"]
+        a["single"] = {k: np.ascontiguousarray(a[k][single]) for k in
+                       ("anchor", "fair", "L", "ea", "w", "cb")}  # the compiled kernel's input
         a["mbl"] = np.array([min(sg.line_type.mbl for sg in ln.segments) if ln.segments
                              else ln.line_type.mbl for ln in self.lines])
         self._check_reach()
@@ -149,8 +152,7 @@ def line_loads(ms: MooringSystem, q) -> LineLoads:
     total, jac = np.empty(n), np.empty((n, n))
     pos, res, k = np.empty((m, 3)), np.empty((m, 5)), np.empty((m, 2, 2))
     single = ~a["multi"]
-    sub = {k: np.ascontiguousarray(a[k][single]) for k in ("anchor", "fair", "L", "ea", "w",
-                                                            "cb")}
+    sub = a["single"]
     ps, rs, ks = np.empty((int(single.sum()), 3)), np.empty((int(single.sum()), 5)), \
         np.empty((int(single.sum()), 2, 2))
     worst = loads_kernel.loads(q, mode, tpos, sub["anchor"], sub["fair"], sub["L"], sub["ea"],
@@ -228,6 +230,18 @@ class StaticResult:
     iterations: int
 
 
+def _newton_step(jac: np.ndarray, rhs: np.ndarray, bound: float) -> np.ndarray:
+    """Solve J dq = rhs; least squares where J is (nearly) singular, which shows as a step
+    beyond ``bound`` (a slack or unloaded mooring)."""
+    try:
+        step = np.linalg.solve(jac, rhs)
+        if np.all(np.isfinite(step)) and np.abs(step).max() <= bound:
+            return step
+    except np.linalg.LinAlgError:
+        pass
+    return np.linalg.lstsq(jac, rhs, rcond=1e-12)[0]
+
+
 def _initial_state(ms: MooringSystem, ext: np.ndarray) -> np.ndarray:
     """Start at the origin; a turret vessel starts weathervaned: turret into the load."""
     q = np.zeros(ms.n_dof)
@@ -255,8 +269,7 @@ def solve_statics(ms: MooringSystem, external=(0.0, 0.0, 0.0), q0=None, tol: flo
     for it in range(1, max_iter + 1):
         res = loads.total + ext
         scale = max(float(loads.catenary.fairlead_tension.max()), np.abs(ext).max(), 1.0)
-        step = np.linalg.lstsq(loads.jacobian / weights[:, None], -res / weights,
-                               rcond=1e-12)[0]
+        step = _newton_step(loads.jacobian / weights[:, None], -res / weights, 10.0 * size)
         small = np.abs(res) <= tol * scale * weights
         # converged: the residual is small and the step too, or the residual is at
         # rounding level (a slack line leaves the position undetermined: singular K)
