@@ -3,7 +3,7 @@
 # turn on its bearing, so the vessel weathervanes into the steady load.
 kind: mooring
 name: turret4-chain-200m
-description: Four-line chain turret mooring (free turret), 200 m depth, steady 202 kN load
+description: Four-line chain turret mooring (free turret), 200 m depth, current + wind + drift
 source: moorsim example; line properties from diameter
 depth_m: 200.0
 line_types:
@@ -14,7 +14,7 @@ lines:
   - {name: T2, type: chain120, length_m: 850.0, anchor_m: [-465.685, 565.685, -200.0], fairlead_m: [-4.9497, 4.9497, -10.0]}
   - {name: T3, type: chain120, length_m: 850.0, anchor_m: [-465.685, -565.685, -200.0], fairlead_m: [-4.9497, -4.9497, -10.0]}
   - {name: T4, type: chain120, length_m: 850.0, anchor_m: [665.685, -565.685, -200.0], fairlead_m: [4.9497, -4.9497, -10.0]}
-loads:
-  force_N: 2.0224e5
-  direction_deg: 8.5308
-  moment_Nm: 0.0
+loads:                           # current, wind and mean drift, summed: 202.6 kN towards 9.5 deg
+  - {name: current, force_N: 1.2e5, direction_deg: 0.0}
+  - {name: wind, force_N: 5.0e4, direction_deg: 30.0}
+  - {name: drift, force_N: 3.7446e4, direction_deg: 13.2}

@@ -59,7 +59,9 @@ def to_mooring(spec: MooringCaseSpec) -> MooringCase:
                                                      spec.turret.locked)
     system = MooringSystem(spec.depth_m, lines, turret, spec.water_density_kgpm3,
                            spec.gravity_mps2)
-    d = math.radians(spec.loads.direction_deg)
-    load = (spec.loads.force_N * math.cos(d), spec.loads.force_N * math.sin(d),
-            spec.loads.moment_Nm)
+    parts = spec.loads if isinstance(spec.loads, list) else [spec.loads]
+    load = tuple(float(sum(v)) for v in zip(*(
+        (p.force_N * math.cos(math.radians(p.direction_deg)),
+         p.force_N * math.sin(math.radians(p.direction_deg)), p.moment_Nm) for p in parts),
+        strict=True)) if parts else (0.0, 0.0, 0.0)
     return MooringCase(spec.name, system, load, spec)

@@ -90,8 +90,9 @@ class TurretSpec(Strict):
 
 
 class SteadyLoadSpec(Strict):
-    """Steady environmental load on the vessel (current, wind and mean drift together)."""
+    """A steady load on the vessel (current, wind or mean drift, or their sum)."""
 
+    name: str = Field("steady", description="label, e.g. current, wind, drift")
     force_N: NonNegative = Field(0.0, description="horizontal force [N]")
     direction_deg: float = Field(0.0, description="direction the force acts towards [deg]")
     moment_Nm: float = Field(0.0, description="yaw moment about the CG [N m]")
@@ -136,8 +137,9 @@ class MooringCaseSpec(Strict):
                                                     "'moorsim simulate' of a mooring case")
     hydrostatics: HydrostaticsSpec | None = Field(
         None, description="hull hydrostatics; needed for 'moorsim statics --dof 6'")
-    loads: SteadyLoadSpec = Field(default_factory=SteadyLoadSpec,
-                                  description="steady load for the static equilibrium")
+    loads: SteadyLoadSpec | list[SteadyLoadSpec] = Field(
+        default_factory=SteadyLoadSpec,
+        description="steady load(s) for the static equilibrium, summed")
 
     @model_validator(mode="after")
     def _types(self) -> MooringCaseSpec:
