@@ -306,6 +306,42 @@ def export(case: CaseArg, output: Annotated[Path, typer.Option(
     out.print(f"wrote {output}")
 
 
+@app.command(name="continue")
+def continue_(case: CaseArg,
+              param: Annotated[str, typer.Option(help="name:start:stop, e.g. "
+                                                      "working_length:40:80 (SI units)")],
+              set_: SetOpt = None,
+              step: Annotated[float, typer.Option(help="initial arclength step "
+                                                       "(scaled variables)")] = 0.01,
+              output: Annotated[Path | None, typer.Option("-o", "--output",
+                                                          help="write NetCDF")] = None) -> None:
+    """Continue every equilibrium in one parameter: folds, branch points and Hopf points,
+    stability along the branches, and the bifurcation diagram (NetCDF and PNG)."""
+    from .analysis.spm_continuation import continuation
+    from .plot import plot_dataset
+
+    name, _, rng = param.partition(":")
+    try:
+        lo, hi = (float(v) for v in rng.split(":"))
+    except ValueError:
+        raise MoorsimError(f"--param {param!r}: expected name:start:stop, e.g. "
+                           "working_length:40:80") from None
+    loaded = api.load(case, set_)
+    ds = continuation(loaded.system, name, (lo, hi), step, case_hash=loaded.case_hash)
+    table = Table(title=f"{loaded.case.name}: bifurcations in {name}")
+    for col in ("kind", name, "psi [rad]", "branch"):
+        table.add_column(col)
+    for k, mu, psi, b in zip(ds.special_kind.values, ds.special_mu.values,
+                             ds.special_psi.values, ds.special_branch.values, strict=True):
+        table.add_row(str(k), f"{mu:.8g}", f"{psi:.6f}", str(int(b)))
+    out.print(table)
+    path = output or api.default_output(loaded.case.name, f"continuation_{name}")
+    write_dataset(ds, path)
+    for png in plot_dataset(ds, path):
+        out.print(f"wrote {png}")
+    out.print(f"wrote {path}")
+
+
 @app.command()
 def plot(result: Annotated[Path, typer.Argument(help="a moorsim NetCDF result file")],
          output: Annotated[Path | None, typer.Option(

@@ -133,3 +133,22 @@ def test_simulate_a_mooring_case_with_drag(tmp_path):
     assert "drag on" in res.stdout and out.exists()
     bad = run("simulate", "spread3-chain-200m", "--initial", "x_m=5")
     assert bad.returncode == 2 and "dx_m, dy_m, dpsi_deg" in bad.stderr
+
+
+def test_continue_draws_the_bifurcation_diagram(tmp_path):
+    out = tmp_path / "c.nc"
+    res = run("continue", "bernitsas1986-spm1", "--param", "propeller_scale:0:4", "-o", str(out))
+    assert res.returncode == 0, res.stderr
+    assert "fold" in res.stdout and "hopf" in res.stdout
+    assert out.exists() and (tmp_path / "c_diagram.png").exists()
+
+
+@pytest.mark.parametrize("param,fragment", [
+    ("hawser_length:40:80", "is not a parameter of this case; allowed"),
+    ("working_length:60:80", "must contain the case's value"),
+    ("working_length:60", "expected name:start:stop"),
+])
+def test_continue_bad_input(param, fragment):
+    res = run("continue", "bernitsas1986-spm1", "--param", param)
+    assert res.returncode == 2 and fragment in res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1

@@ -148,6 +148,38 @@ def plot_moored(ds: xr.Dataset, out: Path) -> list[Path]:
     return [path]
 
 
+def plot_continuation(ds: xr.Dataset, out: Path) -> list[Path]:
+    """Bifurcation diagram: heading against the parameter, stable solid, unstable dashed,
+    folds, branch points and Hopf points marked."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(8, 5))
+    mu, psi, unst = ds.mu.values, ds.psi.values, ds.unstable_count.values
+    for b in np.unique(ds.branch.values):
+        sel = np.flatnonzero(ds.branch.values == b)
+        for i, j in zip(sel[:-1], sel[1:], strict=True):
+            stable = unst[i] == 0 and unst[j] == 0
+            ax.plot(mu[[i, j]], psi[[i, j]], "-" if stable else "--",
+                    color="tab:blue" if stable else "tab:red", lw=1.2)
+    marks = {"fold": ("ks", "fold"), "branch point": ("k^", "branch point"),
+             "hopf": ("mo", "Hopf")}
+    for kind, (style, label) in marks.items():
+        sel = ds.special_kind.values == kind
+        if sel.any():
+            ax.plot(ds.special_mu.values[sel], ds.special_psi.values[sel], style, ms=7,
+                    label=label)
+    ax.set_xlabel(str(ds.attrs.get("parameter", "parameter")))
+    ax.set_ylabel("equilibrium heading psi [rad]")
+    ax.set_title(f"{ds.attrs.get('case', '')}: stable solid, unstable dashed", fontsize=9)
+    ax.grid(alpha=0.3)
+    if ds.sizes.get("special", 0):
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = out.with_name(out.stem + "_diagram.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [path]
+
+
 def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
     """Plot a result dataset by its kind (``analysis`` attribute); returns the PNG paths."""
     kind = ds.attrs.get("analysis")
@@ -159,5 +191,8 @@ def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
         return plot_statics(ds, Path(out))
     if kind == "simulate-mooring":
         return plot_moored(ds, Path(out))
+    if kind == "continuation":
+        return plot_continuation(ds, Path(out))
     raise ResultFileError(f"cannot plot a dataset of analysis {kind!r}; "
-                          "plottable: simulate, stability, equilibria, statics, simulate-mooring")
+                          "plottable: simulate, stability, equilibria, statics, simulate-mooring, "
+                          "continuation")

@@ -18,7 +18,9 @@ axes of ``y`` and accepts complex input (complex-step Jacobians, vectorised scan
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -62,9 +64,10 @@ class SPMSystem:
     # -- parameters -------------------------------------------------------------------
     def _parameters(self) -> tuple[tuple[str, ...], np.ndarray]:
         c = self.case
-        names = ["current_speed", "current_direction", "working_length", "rudder"]
+        names = ["current_speed", "current_direction", "working_length", "rudder",
+                 "propeller_scale"]
         values = [c.current.speed_mps, c.current.direction_rad, c.hawser.working_length_m,
-                  c.vessel.rudder_rad]
+                  c.vessel.rudder_rad, 1.0]
         if c.wind is not None:
             names += ["wind_speed", "wind_direction"]
             values += [c.wind.speed_mps, c.wind.direction_rad]
@@ -127,7 +130,12 @@ class SPMSystem:
 
     def external_loads(self, psi, u, v, r, pv, ground_u=0.0, ground_v=0.0):
         """Hydrodynamic (with propeller), wind and drift loads in body axes [N, N, N m]."""
-        fx, fy, mz = hydrodynamic_forces(self._model, u, v, r, pv["rudder"])
+        fx, fy, mz = hydrodynamic_forces(self._model, u, v, r, pv["rudder"], propeller=False)
+        if pv["propeller_scale"] != 0.0:
+            px, py, pz = hydrodynamic_forces(_propeller_only(self._model), u, v, r,
+                                             pv["rudder"], propeller=True)
+            k = pv["propeller_scale"]
+            fx, fy, mz = fx + k * px, fy + k * py, mz + k * pz
         if self.case.wind is not None:
             wind = self.case.wind
             wind = type(wind)(**{**wind.__dict__, "speed_mps": pv["wind_speed"],
@@ -212,6 +220,13 @@ class SPMSystem:
         cg = fair - np.array([c * self._rf[0] - s * self._rf[1], s * self._rf[0] + c * self._rf[1]])
         u, v = self.rest_velocities(psi, p)
         return np.array([cg[0], cg[1], psi, float(u), float(v), 0.0]), outward
+
+
+@lru_cache(maxsize=32)
+def _propeller_only(model):
+    """The manoeuvring model with its hull terms removed (propeller terms kept)."""
+    empty = type(model.X)()
+    return dataclasses.replace(model, X=empty, Y=empty, N=empty)
 
 
 def assemble(case: SPMCase) -> SPMSystem:

@@ -1,0 +1,232 @@
+"""Pseudo-arclength continuation of equilibria in one parameter, with bifurcation points.
+
+For ``F(x, mu) = 0`` (x in R^n, mu scalar) the branch is followed in arclength: a tangent
+predictor (the null vector of ``[F_x F_mu]``, oriented continuously) and a Newton corrector
+on the bordered system ``[F; t.(y - y_pred)] = 0``, with the step adapted to the corrector's
+effort. Along the branch three test functions are watched:
+
+* fold (limit point): the mu-component of the tangent changes sign;
+* branch point (pitchfork or transcritical): the determinant of the bordered Jacobian
+  ``[[F_x, F_mu], [t^T]]`` changes sign;
+* Hopf: the real part of the complex eigenvalue pair of ``F_x`` closest to the imaginary
+  axis changes sign.
+
+A sign change is located by the secant method on the test function along the branch
+(each trial point corrected back onto it) to ``locate_tol`` in arclength. At a branch point
+the other branch can be followed from the second null direction (:func:`switch_branch`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import ConvergenceError
+
+
+@dataclass
+class Point:
+    """A point of a branch: state, parameter, unstable count, kind ('' or a bifurcation)."""
+
+    x: np.ndarray
+    mu: float
+    unstable: int
+    kind: str = ""
+    eigenvalues: np.ndarray | None = None
+
+
+@dataclass
+class Branch:
+    """Points of one branch, the special points found on it and why it stopped."""
+
+    points: list[Point] = field(default_factory=list)
+    special: list[Point] = field(default_factory=list)
+    stopped: str = ""
+
+
+class Problem:
+    """``F(x, mu)`` with Jacobians by central differences unless given."""
+
+    def __init__(self, f, n: int, fx=None, fmu=None, x_scale=None, mu_scale: float = 1.0):
+        self.f, self.n = f, n
+        self._fx, self._fmu = fx, fmu
+        self.x_scale = np.ones(n) if x_scale is None else np.asarray(x_scale, float)
+        self.mu_scale = float(mu_scale)
+
+    def fx(self, x, mu):
+        if self._fx is not None:
+            return self._fx(x, mu)
+        jac = np.empty((self.n, self.n))
+        for k in range(self.n):
+            h = 1e-7 * self.x_scale[k]
+            dx = np.zeros(self.n)
+            dx[k] = h
+            jac[:, k] = (self.f(x + dx, mu) - self.f(x - dx, mu)) / (2 * h)
+        return jac
+
+    def fmu(self, x, mu):
+        if self._fmu is not None:
+            return self._fmu(x, mu)
+        h = 1e-7 * self.mu_scale
+        return (self.f(x, mu + h) - self.f(x, mu - h)) / (2 * h)
+
+
+def _scaled(p: Problem, x, mu):
+    """Bordered-system pieces in scaled variables (x / x_scale, mu / mu_scale)."""
+    jx = p.fx(x, mu) * p.x_scale[None, :]
+    jm = p.fmu(x, mu) * p.mu_scale
+    return np.column_stack([jx, jm])
+
+
+def tangent(p: Problem, x, mu, previous=None) -> np.ndarray:
+    """Unit tangent of the branch (scaled variables), oriented along ``previous``."""
+    a = _scaled(p, x, mu)
+    _, _, vt = np.linalg.svd(a)
+    t = vt[-1]
+    if previous is not None and np.dot(t, previous) < 0:
+        t = -t
+    return t
+
+
+def correct(p: Problem, y_pred, t, tol=1e-11, max_iter=12):
+    """Newton on [F(y); t.(y - y_pred)] = 0 in scaled variables; (y, iterations) or None."""
+    y = y_pred.copy()
+    n = p.n
+    for it in range(1, max_iter + 1):
+        x, mu = y[:n] * p.x_scale, y[n] * p.mu_scale
+        res = np.concatenate([p.f(x, mu), [np.dot(t, y - y_pred)]])
+        a = np.vstack([_scaled(p, x, mu), t])
+        try:
+            dy = np.linalg.solve(a, -res)
+        except np.linalg.LinAlgError:
+            return None
+        y = y + dy
+        if np.max(np.abs(dy)) < tol:
+            return y, it
+    return None
+
+
+def _eig_info(p: Problem, x, mu):
+    lam = np.linalg.eigvals(p.fx(x, mu))
+    unstable = int(np.sum(lam.real > 0))
+    pairs = lam[np.abs(lam.imag) > 1e-9 * max(np.abs(lam).max(), 1e-300)]
+    hopf = float(pairs.real[np.argmin(np.abs(pairs.real))]) if pairs.size else np.nan
+    return lam, unstable, hopf
+
+
+def _tests(p: Problem, y, t):
+    n = p.n
+    x, mu = y[:n] * p.x_scale, y[n] * p.mu_scale
+    lam, unstable, hopf = _eig_info(p, x, mu)
+    bp = np.linalg.det(np.vstack([_scaled(p, x, mu), t]))
+    return {"fold": t[n], "branch point": bp, "hopf": hopf}, lam, unstable
+
+
+def continue_branch(p: Problem, x0, mu0, mu_range, step=0.01, max_step=0.2, min_step=1e-6,
+                    max_points=2000, direction=1.0, locate_tol=1e-10) -> Branch:
+    """Follow the branch through (x0, mu0) until mu leaves ``mu_range`` (both directions of
+    the parameter are allowed: folds turn the branch)."""
+    n = p.n
+    y = np.concatenate([np.asarray(x0, float) / p.x_scale, [mu0 / p.mu_scale]])
+    out = correct(p, y, np.r_[np.zeros(n), 1.0])  # settle onto the branch at fixed mu
+    if out is None:
+        raise ConvergenceError(f"no equilibrium near the start at mu = {mu0}; the initial "
+                               "Newton correction did not converge")
+    y = out[0]
+    t = tangent(p, y[:n] * p.x_scale, y[n] * p.mu_scale)
+    if t[n] * direction < 0:
+        t = -t
+    br = Branch()
+    tests, lam, unst = _tests(p, y, t)
+    br.points.append(Point(y[:n] * p.x_scale, y[n] * p.mu_scale, unst, "", lam))
+    h = step
+    lo, hi = (min(mu_range) / p.mu_scale, max(mu_range) / p.mu_scale)
+    while len(br.points) < max_points:
+        out = correct(p, y + h * t, t)
+        if out is None:
+            h *= 0.5
+            if h < min_step:
+                br.stopped = (f"corrector failed with step {h:.2e} at mu = "
+                              f"{y[n] * p.mu_scale:.6g}")
+                return br
+            continue
+        y_new, its = out
+        t_new = tangent(p, y_new[:n] * p.x_scale, y_new[n] * p.mu_scale, t)
+        tests_new, lam, unst = _tests(p, y_new, t_new)
+        for kind in ("fold", "branch point", "hopf"):
+            a, b = tests[kind], tests_new[kind]
+            if np.isfinite(a) and np.isfinite(b) and a * b < 0:
+                sp = _locate(p, y, t, y_new, kind, locate_tol)
+                if sp is not None:
+                    br.special.append(sp)
+        y, t, tests = y_new, t_new, tests_new
+        br.points.append(Point(y[:n] * p.x_scale, y[n] * p.mu_scale, unst, "", lam))
+        if not lo <= y[n] <= hi:
+            br.stopped = f"left the parameter range at mu = {y[n] * p.mu_scale:.6g}"
+            return br
+        h = min(h * (1.5 if its <= 3 else 1.0 if its <= 6 else 0.5), max_step)
+    br.stopped = f"reached {max_points} points"
+    return br
+
+
+def _locate(p: Problem, y_a, t_a, y_b, kind, tol):
+    """Secant search in arclength between two branch points for a zero of ``kind``."""
+    n = p.n
+    chord = y_b - y_a
+    length = float(np.linalg.norm(chord))
+
+    def at(s):
+        t_dir = chord / length
+        out = correct(p, y_a + s * t_dir, t_dir)
+        if out is None:
+            return None, None
+        y = out[0]
+        t = tangent(p, y[:n] * p.x_scale, y[n] * p.mu_scale, t_a)
+        return y, _tests(p, y, t)[0][kind]
+
+    s0, s1 = 0.0, length
+    f0, f1 = at(s0)[1], at(s1)[1]
+    if f0 is None or f1 is None:
+        return None
+    y, side = None, 0
+    for _ in range(100):  # Illinois: regula falsi that always shrinks the bracket
+        s = s1 - f1 * (s1 - s0) / (f1 - f0) if f1 != f0 else 0.5 * (s0 + s1)
+        y, fs = at(s)
+        if y is None:
+            return None
+        if fs * f1 < 0:
+            s0, f0 = s1, f1
+            side = 0
+        else:
+            f0 = 0.5 * f0 if side == 1 else f0
+            side = 1
+        s1, f1 = s, fs
+        if abs(s1 - s0) < tol or fs == 0.0:
+            break
+    x, mu = y[:n] * p.x_scale, y[n] * p.mu_scale
+    lam, unst, _ = _eig_info(p, x, mu)
+    return Point(x, mu, unst, kind, lam)
+
+
+def switch_branch(p: Problem, bp: Point, mu_range, step=0.01, **kw) -> list[Branch]:
+    """Follow the branches leaving a branch point along the second null direction."""
+    n = p.n
+    y0 = np.concatenate([bp.x / p.x_scale, [bp.mu / p.mu_scale]])
+    a = _scaled(p, bp.x, bp.mu)
+    _, _, vt = np.linalg.svd(a)
+    out = []
+    for sign in (1.0, -1.0):
+        for v in (vt[-2], vt[-1]):
+            guess = y0 + sign * step * v
+            res = correct(p, guess, v)
+            if res is None:
+                continue
+            y = res[0]
+            if np.linalg.norm(y[:n] - y0[:n]) < 0.3 * step:
+                continue  # back on the branch we came from
+            br = continue_branch(p, y[:n] * p.x_scale, y[n] * p.mu_scale, mu_range, step,
+                                 direction=np.sign(y[n] - y0[n]) or 1.0, **kw)
+            out.append(br)
+            break
+    return out
