@@ -157,7 +157,8 @@ def continue_branch(p: Problem, x0, mu0, mu_range, step=0.01, max_step=0.2, min_
         for kind in ("fold", "branch point", "hopf"):
             a, b = tests[kind], tests_new[kind]
             if np.isfinite(a) and np.isfinite(b) and a * b < 0:
-                sp = _locate(p, y, t, y_new, kind, locate_tol)
+                sp = (_locate_bp(p, y, y_new, locate_tol) if kind == "branch point"
+                      else _locate(p, y, t, y_new, kind, locate_tol))
                 if sp is not None:
                     br.special.append(sp)
         y, t, tests = y_new, t_new, tests_new
@@ -207,6 +208,52 @@ def _locate(p: Problem, y_a, t_a, y_b, kind, tol):
     x, mu = y[:n] * p.x_scale, y[n] * p.mu_scale
     lam, unst, _ = _eig_info(p, x, mu)
     return Point(x, mu, unst, kind, lam)
+
+
+def _fixed_mu(p: Problem, x, mu, tol=1e-12, max_iter=30):
+    """Newton at fixed mu with minimum-norm steps (stays on its branch near a branch
+    point, where F_x is singular)."""
+    for _ in range(max_iter):
+        step = np.linalg.lstsq(p.fx(x, mu), -p.f(x, mu), rcond=1e-12)[0]
+        x = x + step
+        if np.max(np.abs(step) / p.x_scale) < tol:
+            break
+    return x
+
+
+def _locate_bp(p: Problem, y_a, y_b, tol):
+    """Branch point between two points of a branch that crosses it transversally in mu:
+    Illinois on det F_x in mu, each trial corrected at fixed mu from the interpolate."""
+    n = p.n
+    xa, xb = y_a[:n] * p.x_scale, y_b[:n] * p.x_scale
+    ma, mb = y_a[n] * p.mu_scale, y_b[n] * p.mu_scale
+    if ma == mb:
+        return None
+
+    def at(mu):
+        f = (mu - ma) / (mb - ma)
+        x = _fixed_mu(p, xa + f * (xb - xa), mu)
+        return x, np.linalg.det(p.fx(x, mu) * p.x_scale[None, :])
+
+    m0, m1 = ma, mb
+    f0, f1 = at(m0)[1], at(m1)[1]
+    if f0 * f1 > 0:
+        return None
+    x, side = xa, 0
+    for _ in range(100):
+        m = m1 - f1 * (m1 - m0) / (f1 - f0) if f1 != f0 else 0.5 * (m0 + m1)
+        x, fm = at(m)
+        if fm * f1 < 0:
+            m0, f0 = m1, f1
+            side = 0
+        else:
+            f0 = 0.5 * f0 if side == 1 else f0
+            side = 1
+        m1, f1 = m, fm
+        if abs(m1 - m0) < tol * p.mu_scale or fm == 0.0:
+            break
+    lam, unst, _ = _eig_info(p, x, m1)
+    return Point(x, m1, unst, "branch point", lam)
 
 
 def switch_branch(p: Problem, bp: Point, mu_range, step=0.01, **kw) -> list[Branch]:

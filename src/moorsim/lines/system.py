@@ -137,7 +137,7 @@ class LineLoads:
     jacobian: np.ndarray
 
 
-def line_loads(ms: MooringSystem, q) -> LineLoads:
+def line_loads(ms: MooringSystem, q, turret_position=None) -> LineLoads:
     """Horizontal loads of the mooring on the vessel at state ``q`` and their Jacobian.
 
     ``total[2]`` is the yaw moment on the hull about the CG [N m]; with a free turret
@@ -148,7 +148,8 @@ def line_loads(ms: MooringSystem, q) -> LineLoads:
     q = np.asarray(q, float)
     n, m = ms.n_dof, a["L"].size
     mode = 0 if ms.turret is None else (1 if ms.turret.locked else 2)
-    tpos = np.zeros(2) if ms.turret is None else np.asarray(ms.turret.position, float)
+    tpos = (np.zeros(2) if ms.turret is None else np.asarray(
+        ms.turret.position if turret_position is None else turret_position, float))
     total, jac = np.empty(n), np.empty((n, n))
     pos, res, k = np.empty((m, 3)), np.empty((m, 5)), np.empty((m, 2, 2))
     single = ~a["multi"]

@@ -1,0 +1,138 @@
+"""A turret-moored vessel in current (Garza-Rios & Bernitsas 1997, eqs. 11-19): hull
+surge, sway and yaw, the turret's own rotation, catenary legs from the line engine and a
+large-drift current model, assembled into one dynamical system.
+
+State ``(x, y, psi, theta, u, v, r, r_T)``: CG position [m] and heading [rad] in earth
+axes, turret angle [rad] (earth), velocities relative to the water in body axes [m/s],
+hull and turret yaw rates [rad/s]. The CG is at midship; the turret sits ``turret_x``
+ahead of it. The bearing passes the line forces to the hull and a moment
+``tau (r_T - r)`` between turret and hull (eq. 11):
+
+    M_hull [du, dv, dr] = [X + m v r, Y - m u r, N + tau (r_T - r)] + lines (hull axes)
+    I_T dr_T = M_lines about the turret axis - tau (r_T - r)
+
+Parameters: current_speed, current_direction, turret_x.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import CaseError, ConvergenceError
+from ..lines.system import MooringSystem, line_loads
+from ..physics.current_loads import LeiteCurrentModel
+
+STATES = ("x", "y", "psi", "theta", "u", "v", "r", "r_T")
+
+
+@dataclass(frozen=True)
+class TurretVessel:
+    """Hull inertia (SI): mass, yaw inertia, added masses, turret inertia and damping."""
+
+    mass_kg: float
+    yaw_inertia_kgm2: float
+    added_mass_surge_kg: float
+    added_mass_sway_kg: float
+    added_inertia_yaw_kgm2: float
+    turret_inertia_kgm2: float
+    turret_damping_Nmsprad: float
+
+
+@dataclass(frozen=True)
+class TurretCase:
+    """A turret FPSO: hull, current model, mooring (its turret free), current."""
+
+    name: str
+    vessel: TurretVessel
+    current_model: LeiteCurrentModel
+    mooring: MooringSystem
+    current_speed_mps: float
+    current_direction_rad: float = np.pi
+
+
+class TurretSystem:
+    """``rhs``/``residual``/``jacobian`` of a turret-moored vessel, labelled states."""
+
+    state_names = STATES
+    param_names = ("current_speed", "current_direction", "turret_x")
+
+    def __init__(self, case: TurretCase) -> None:
+        if case.mooring.turret is None or case.mooring.turret.locked:
+            raise CaseError("a turret system needs a mooring with a free turret")
+        self.case = case
+        v = case.vessel
+        self.length_m = case.current_model.length_m
+        self._m = v.mass_kg
+        self._minv = 1.0 / np.array([v.mass_kg + v.added_mass_surge_kg,
+                                     v.mass_kg + v.added_mass_sway_kg,
+                                     v.yaw_inertia_kgm2 + v.added_inertia_yaw_kgm2])
+        self.p0 = np.array([case.current_speed_mps, case.current_direction_rad,
+                            case.mooring.turret.position[0]])
+
+    def params(self, p=None) -> dict[str, float]:
+        values = dict(zip(self.param_names, self.p0, strict=True))
+        if p is not None:
+            unknown = set(p) - set(values)
+            if unknown:
+                raise CaseError(f"unknown parameter(s) {sorted(unknown)}; allowed: "
+                                f"{', '.join(self.param_names)}")
+            values.update(p)
+        return values
+
+    def rhs(self, t, y, p=None):
+        pv = self.params(p)
+        x, yy, psi, theta, u, v, r, rt = np.asarray(y, float)
+        c, s = np.cos(psi), np.sin(psi)
+        rel = pv["current_direction"] - psi
+        cu, cv = pv["current_speed"] * np.cos(rel), pv["current_speed"] * np.sin(rel)
+        fx, fy, mz = self.case.current_model.loads(-u, -v, r)  # water relative to hull
+        loads = line_loads(self.case.mooring, (x, yy, psi, theta),
+                           turret_position=(pv["turret_x"], 0.0))
+        lx, ly = loads.total[0], loads.total[1]
+        bx, by = c * lx + s * ly, -s * lx + c * ly
+        tau = self.case.vessel.turret_damping_Nmsprad * (rt - r)
+        force = np.array([fx + bx + self._m * v * r, fy + by - self._m * u * r,
+                          mz + loads.total[2] + tau])
+        acc = self._minv * force
+        drt = (loads.total[3] - tau) / self.case.vessel.turret_inertia_kgm2
+        return np.array([c * (u + cu) - s * (v + cv), s * (u + cu) + c * (v + cv), r, rt,
+                         acc[0], acc[1], acc[2], drt])
+
+    def residual(self, x, p=None):
+        return self.rhs(0.0, x, p)
+
+    def state_scales(self) -> np.ndarray:
+        big_l, uc = self.length_m, max(float(self.p0[0]), 1e-3)
+        return np.array([big_l, big_l, 1.0, 1.0, uc, uc, uc / big_l, uc / big_l])
+
+    def jacobian(self, x, p=None) -> np.ndarray:
+        """Central differences (the line kernel is real-valued)."""
+        x = np.asarray(x, float)
+        steps = 1e-7 * self.state_scales()
+        jac = np.empty((8, 8))
+        for k in range(8):
+            dx = np.zeros(8)
+            dx[k] = steps[k]
+            jac[:, k] = (self.rhs(0, x + dx, p) - self.rhs(0, x - dx, p)) / (2 * steps[k])
+        return jac
+
+    def rest_state(self, q, p=None) -> np.ndarray:
+        """State at rest over ground at position q = (x, y, psi, theta)."""
+        pv = self.params(p)
+        rel = pv["current_direction"] - q[2]
+        return np.array([*q, -pv["current_speed"] * np.cos(rel),
+                         -pv["current_speed"] * np.sin(rel), 0.0, 0.0])
+
+    def equilibrium(self, q0, p=None, tol: float = 1e-10, max_iter: int = 50) -> np.ndarray:
+        """Equilibrium near q0 = (x, y, psi, theta): Newton on the full residual."""
+        x = self.rest_state(np.asarray(q0, float), p)
+        scale = self.state_scales()
+        for _ in range(max_iter):
+            res = self.residual(x, p)
+            step = np.linalg.lstsq(self.jacobian(x, p), -res, rcond=1e-13)[0]
+            x = x + step
+            if np.max(np.abs(step) / scale) < tol:
+                return x
+        raise ConvergenceError(f"turret equilibrium not found from {q0} in {max_iter} steps")
