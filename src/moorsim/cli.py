@@ -343,6 +343,32 @@ def continue_(case: CaseArg,
 
 
 @app.command()
+def chart(case: CaseArg,
+          pretension: Annotated[float, typer.Option(help="horizontal pretension [% ABS]")] = 1.0,
+          nx: Annotated[int, typer.Option(help="turret positions 0.30-0.50 L")] = 11,
+          nh: Annotated[int, typer.Option(help="depths 400-2000 m")] = 9,
+          output: Annotated[Path | None, typer.Option("-o", "--output",
+                                                      help="write NetCDF")] = None) -> None:
+    """Region chart (I-V) of a turret mooring over turret position and depth, by grid
+    classification. This version supports the built-in case garzarios1997-fpso."""
+    from .analysis.regions import region_grid
+    from .plot import plot_dataset
+
+    if case != "garzarios1997-fpso":
+        raise MoorsimError(f"chart: case {case!r} is not supported yet; the built-in turret "
+                           "case is garzarios1997-fpso")
+    if nx < 2 or nh < 2:
+        raise MoorsimError(f"chart: --nx {nx} and --nh {nh} must both be >= 2")
+    ds = region_grid(pretension, np.linspace(0.30, 0.50, nx), np.linspace(400, 2000, nh))
+    path = output or api.default_output(case, f"chart_PH{pretension:g}")
+    write_dataset(ds, path)
+    for png in plot_dataset(ds, path):
+        out.print(f"wrote {png}")
+    found = sorted({str(r) for r in ds.region.values.ravel()})
+    out.print(f"regions found: {', '.join(found)}; wrote {path}")
+
+
+@app.command()
 def plot(result: Annotated[Path, typer.Argument(help="a moorsim NetCDF result file")],
          output: Annotated[Path | None, typer.Option(
              "-o", "--output", help="PNG path prefix (default: next to the result)")] = None

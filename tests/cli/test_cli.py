@@ -152,3 +152,13 @@ def test_continue_bad_input(param, fragment):
     res = run("continue", "bernitsas1986-spm1", "--param", param)
     assert res.returncode == 2 and fragment in res.stderr
     assert len(res.stderr.strip().splitlines()) == 1
+
+
+def test_chart_of_the_turret_fpso(tmp_path):
+    out = tmp_path / "ch.nc"
+    res = run("chart", "garzarios1997-fpso", "--pretension", "1.0", "--nx", "3", "--nh", "2",
+              "-o", str(out))
+    assert res.returncode == 0, res.stderr
+    assert (tmp_path / "ch_chart.png").exists() and "regions found" in res.stdout
+    bad = run("chart", "bernitsas1986-spm1")
+    assert bad.returncode == 2 and "not supported yet" in bad.stderr

@@ -180,6 +180,32 @@ def plot_continuation(ds: xr.Dataset, out: Path) -> list[Path]:
     return [path]
 
 
+def plot_regions(ds: xr.Dataset, out: Path) -> list[Path]:
+    """Region chart over (turret position, depth), each cell labelled by its dynamics."""
+    plt = _pyplot()
+    from matplotlib.colors import ListedColormap
+
+    names = ["I", "II", "III", "IV", "V"]
+    labels = ds.region.values
+    code = np.vectorize(lambda s: names.index(s.rstrip("?")) if s.rstrip("?") in names
+                        else -1)(labels).astype(float)
+    fig, ax = plt.subplots(figsize=(7, 5))
+    colors = ListedColormap(["#cfe8cf", "#f7e3a1", "#f4b6b6", "#d0b3e0", "#a9c8ec"])
+    x, h = ds.turret_x_L.values, ds.depth.values
+    ax.pcolormesh(x, h, code.T, cmap=colors, vmin=-0.5, vmax=4.5, shading="nearest")
+    for i, xi in enumerate(x):
+        for j, hj in enumerate(h):
+            ax.text(xi, hj, labels[i, j], ha="center", va="center", fontsize=7)
+    ax.set_xlabel("turret position D_cc/L (from midship)")
+    ax.set_ylabel("water depth h [m]")
+    ax.set_title(f"{ds.attrs.get('case', '')}: regions I-V", fontsize=9)
+    fig.tight_layout()
+    path = out.with_name(out.stem + "_chart.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [path]
+
+
 def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
     """Plot a result dataset by its kind (``analysis`` attribute); returns the PNG paths."""
     kind = ds.attrs.get("analysis")
@@ -193,6 +219,8 @@ def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
         return plot_moored(ds, Path(out))
     if kind == "continuation":
         return plot_continuation(ds, Path(out))
+    if kind == "regions":
+        return plot_regions(ds, Path(out))
     raise ResultFileError(f"cannot plot a dataset of analysis {kind!r}; "
                           "plottable: simulate, stability, equilibria, statics, simulate-mooring, "
-                          "continuation")
+                          "continuation, regions")
