@@ -23,7 +23,7 @@ def test_hopf_normal_form_orbit(mu):
         return np.array([[mu - r2 - 2 * x[0] ** 2, -1 - 2 * x[0] * x[1]],
                          [1 - 2 * x[0] * x[1], mu - r2 - 2 * x[1] ** 2]])
 
-    orbit = shoot(rhs, jac, np.array([1.3 * np.sqrt(mu), 0.0]), 5.5, section=1)
+    orbit = shoot(rhs, jac, np.array([1.2 * np.sqrt(mu), 0.0]), 6.0, section=1)
     assert orbit.period == pytest.approx(2 * np.pi, rel=1e-8)
     assert np.hypot(*orbit.y0) == pytest.approx(np.sqrt(mu), rel=1e-8)
     mult = sorted(np.abs(orbit.multipliers))
