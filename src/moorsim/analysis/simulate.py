@@ -171,11 +171,36 @@ def simulate(system: SPMSystem, t_end_s: float | None = None,
                                rtol=rtol, output_step_s=dt, t_end_s=t_end,
                                initial=[float(a) for a in y0]))
     ds.attrs.update(verdict.attrs(tscale))
+    if verdict.kind == "limit cycle":
+        refined = _refine_cycle(system, y[-1], verdict.period_s)
+        ds.attrs.update(refined)
+        if refined["limit_cycle_shooting"] == "converged":
+            moduli = sorted(refined["limit_cycle_floquet_moduli"], key=lambda m: abs(m - 1))
+            ds.attrs["verdict_message"] += (
+                f"; by shooting {refined['limit_cycle_period_shooting_s']:.6g} s, "
+                f"{'stable' if refined['limit_cycle_stable'] else 'unstable'} "
+                f"(largest other Floquet modulus {max(moduli[1:]):.3g})")
     ds.attrs.update(length_m=system.length_m, current_speed_mps=pv["current_speed"],
                     time_scale_s=tscale)
     if checkpoint is not None and checkpoint.exists():
         checkpoint.unlink()
     return ds
+
+
+def _refine_cycle(system: SPMSystem, start: np.ndarray, period: float) -> dict:
+    """Shooting from the simulation's end: the exact period and the Floquet multipliers."""
+    from ..errors import ConvergenceError
+    from .periodic import shoot
+
+    try:
+        orbit = shoot(system.rhs, system.jacobian, start, period, section=1,
+                      scales=system.state_scales())
+    except ConvergenceError as err:
+        return {"limit_cycle_shooting": f"not converged: {err}"}
+    return {"limit_cycle_shooting": "converged",
+            "limit_cycle_period_shooting_s": orbit.period,
+            "limit_cycle_floquet_moduli": [float(m) for m in np.abs(orbit.multipliers)],
+            "limit_cycle_stable": int(orbit.stable)}
 
 
 def _warn_output_step(stab: xr.Dataset, dt: float) -> None:
