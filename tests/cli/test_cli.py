@@ -162,3 +162,16 @@ def test_chart_of_the_turret_fpso(tmp_path):
     assert (tmp_path / "ch_chart.png").exists() and "regions found" in res.stdout
     bad = run("chart", "bernitsas1986-spm1")
     assert bad.returncode == 2 and "not supported yet" in bad.stderr
+
+
+def test_sweep_command(tmp_path):
+    out = tmp_path / "sw.nc"
+    res = run("sweep", "bernitsas1986-spm1", "--param", "current.speed_kn=2:3:2",
+              "--param", "vessel.fairlead_x_m=25:30:2", "-o", str(out))
+    assert res.returncode == 0, res.stderr
+    assert "4 points, 0 failed" in res.stdout and out.exists()
+    again = run("sweep", "bernitsas1986-spm1", "--param", "current.speed_kn=2:3:2",
+                "--param", "vessel.fairlead_x_m=25:30:2", "-o", str(out))
+    assert again.returncode == 0  # resumes: everything on disk already
+    bad = run("sweep", "bernitsas1986-spm1", "--param", "vessel.beam_m=1:2:2")
+    assert bad.returncode == 2 and "no field 'beam_m'" in bad.stderr
