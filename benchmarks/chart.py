@@ -26,6 +26,25 @@ def grid_boundary(n: int, pretension: float):
     return xs, hs, sign
 
 
+def _curve_depth(curve: np.ndarray, x: float, pretension: float, dh: float):
+    """Depth of the traced locus at turret position x: linear interpolation between the
+    traced points, then polished on g(x, h) = 0 (the locus is exact, its sampling is not)."""
+    from scipy.optimize import brentq
+
+    best = None
+    for (x0, h0), (x1, h1) in zip(curve[:-1], curve[1:], strict=True):
+        if (x0 - x) * (x1 - x) <= 0 and x0 != x1:
+            h = h0 + (x - x0) / (x1 - x0) * (h1 - h0)
+            best = h if best is None or h < best else best
+    if best is None:
+        return None
+    lo, hi = max(best - 3 * dh, BOX[1][0]), min(best + 3 * dh, BOX[1][1])
+    g_lo, g_hi = hopf_test(x, lo, pretension), hopf_test(x, hi, pretension)
+    if g_lo * g_hi < 0:
+        return brentq(lambda h: hopf_test(x, h, pretension), lo, hi, xtol=1e-3)
+    return best
+
+
 def main(n: int, pretension: float) -> int:
     t0 = time.perf_counter()
     curve = hopf_locus(pretension)
@@ -36,16 +55,12 @@ def main(n: int, pretension: float) -> int:
     t_grid = time.perf_counter() - t0
     dh = hs[1] - hs[0]
     worst, checked = 0.0, 0
-    for i, x in enumerate(xs):  # lowest grid depth at which A is oscillatory-unstable
-        column = sign[i]
-        flips = np.flatnonzero(column[1:] != column[:-1])
-        if flips.size == 0 or curve.size == 0:
+    for i, x in enumerate(xs):  # the lowest depth at which A turns oscillatory-unstable
+        flips = np.flatnonzero(sign[i, 1:] != sign[i, :-1])
+        h_curve = _curve_depth(curve, x, pretension, dh)
+        if flips.size == 0 or h_curve is None:
             continue
         h_grid = 0.5 * (hs[flips[0]] + hs[flips[0] + 1])
-        near = curve[np.abs(curve[:, 0] - x) < 0.02]
-        if near.size == 0:
-            continue
-        h_curve = near[np.argmin(np.abs(near[:, 1] - h_grid)), 1]
         worst = max(worst, abs(h_curve - h_grid) / dh)
         checked += 1
     print(f"pretension {pretension:g} % ABS: Hopf locus {len(curve)} points, static limit "

@@ -136,3 +136,21 @@ class TurretSystem:
             if np.max(np.abs(step) / scale) < tol:
                 return x
         raise ConvergenceError(f"turret equilibrium not found from {q0} in {max_iter} steps")
+
+
+def simulate_turret(system: TurretSystem, y0, t_end: float, n_out: int = 4000, p=None,
+                    rtol: float = 1e-7):
+    """Integrate the turret system from ``y0`` to ``t_end`` [s] (LSODA: the turret bearing
+    mode is fast and damped); returns times and states (n_out, 8)."""
+    from scipy.integrate import solve_ivp
+
+    from ..errors import SimulationError
+
+    t_eval = np.linspace(0.0, t_end, n_out)
+    sol = solve_ivp(lambda t, y: system.rhs(t, y, p), (0.0, t_end), np.asarray(y0, float),
+                    method="LSODA", t_eval=t_eval, rtol=rtol,
+                    atol=1e-8 * system.state_scales())
+    if sol.status != 0 or not np.all(np.isfinite(sol.y)):
+        raise SimulationError(f"turret simulation failed at t = {sol.t[-1]:.6g} s: "
+                              f"{sol.message}")
+    return sol.t, sol.y.T
