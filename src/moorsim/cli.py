@@ -335,6 +335,8 @@ def continue_(case: CaseArg,
                              ds.special_psi.values, ds.special_branch.values, strict=True):
         table.add_row(str(k), f"{mu:.8g}", f"{psi:.6f}", str(int(b)))
     out.print(table)
+    for b, why in enumerate(ds.branch_stopped.values):
+        out.print(f"branch {b}: {why}")
     path = output or api.default_output(loaded.case.name, f"continuation_{name}")
     write_dataset(ds, path)
     for png in plot_dataset(ds, path):

@@ -186,28 +186,38 @@ def _locate(p: Problem, y_a, t_a, y_b, kind, tol):
         t = tangent(p, y[:n] * p.x_scale, y[n] * p.mu_scale, t_a)
         return y, _tests(p, y, t)[0][kind]
 
-    s0, s1 = 0.0, length
-    f0, f1 = at(s0)[1], at(s1)[1]
-    if f0 is None or f1 is None:
+    found = _illinois(at, 0.0, length, tol)
+    if found is None:
         return None
-    y, side = None, 0
-    for _ in range(100):  # Illinois: regula falsi that always shrinks the bracket
+    y = found[0]
+    x, mu = y[:n] * p.x_scale, y[n] * p.mu_scale
+    lam, unst, _ = _eig_info(p, x, mu)
+    return Point(x, mu, unst, kind, lam)
+
+
+def _illinois(at, a: float, b: float, tol: float, max_iter: int = 100):
+    """Zero of a test function between a and b by the Illinois method (regula falsi that
+    always shrinks its bracket). ``at(s)`` returns (point, value) or (None, None).
+    Returns (point, s) at the zero, or None when there is no bracket or a point fails."""
+    pa, fa = at(a)
+    pb, fb = at(b)
+    if pa is None or pb is None or fa * fb > 0:
+        return None
+    s0, f0, s1, f1, side, point = a, fa, b, fb, 0, pb
+    for _ in range(max_iter):
         s = s1 - f1 * (s1 - s0) / (f1 - f0) if f1 != f0 else 0.5 * (s0 + s1)
-        y, fs = at(s)
-        if y is None:
+        point, fs = at(s)
+        if point is None:
             return None
         if fs * f1 < 0:
-            s0, f0 = s1, f1
-            side = 0
+            s0, f0, side = s1, f1, 0
         else:
             f0 = 0.5 * f0 if side == 1 else f0
             side = 1
         s1, f1 = s, fs
         if abs(s1 - s0) < tol or fs == 0.0:
             break
-    x, mu = y[:n] * p.x_scale, y[n] * p.mu_scale
-    lam, unst, _ = _eig_info(p, x, mu)
-    return Point(x, mu, unst, kind, lam)
+    return point, s1
 
 
 def _fixed_mu(p: Problem, x, mu, tol=1e-12, max_iter=30):
@@ -235,25 +245,12 @@ def _locate_bp(p: Problem, y_a, y_b, tol):
         x = _fixed_mu(p, xa + f * (xb - xa), mu)
         return x, np.linalg.det(p.fx(x, mu) * p.x_scale[None, :])
 
-    m0, m1 = ma, mb
-    f0, f1 = at(m0)[1], at(m1)[1]
-    if f0 * f1 > 0:
+    found = _illinois(at, ma, mb, tol * p.mu_scale)
+    if found is None:
         return None
-    x, side = xa, 0
-    for _ in range(100):
-        m = m1 - f1 * (m1 - m0) / (f1 - f0) if f1 != f0 else 0.5 * (m0 + m1)
-        x, fm = at(m)
-        if fm * f1 < 0:
-            m0, f0 = m1, f1
-            side = 0
-        else:
-            f0 = 0.5 * f0 if side == 1 else f0
-            side = 1
-        m1, f1 = m, fm
-        if abs(m1 - m0) < tol * p.mu_scale or fm == 0.0:
-            break
-    lam, unst, _ = _eig_info(p, x, m1)
-    return Point(x, m1, unst, "branch point", lam)
+    x, m = found
+    lam, unst, _ = _eig_info(p, x, m)
+    return Point(x, m, unst, "branch point", lam)
 
 
 def switch_branch(p: Problem, bp: Point, mu_range, step=0.01, **kw) -> list[Branch]:
