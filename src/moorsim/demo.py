@@ -70,7 +70,8 @@ def run_demo(out_dir: Path, console: Console, with_progress) -> None:
         lines.append(f"| {name} | {sim.attrs['verdict_message']} | {PAPER[name]} | "
                      f"{', '.join(p.name for p in pngs)} |")
     moor_lines = _moorings(out_dir, console)
-    _summary(out_dir, rows, lines, moor_lines)
+    dyn_lines = _dynamics(out_dir, console)
+    _summary(out_dir, rows, lines, moor_lines, dyn_lines)
     console.print(f"results in {out_dir}/ (summary.md, *.nc, *.png)")
 
 
@@ -96,7 +97,29 @@ def _moorings(out_dir: Path, console: Console) -> list[str]:
     return rows
 
 
-def _summary(out_dir: Path, rows, lines, moor_lines) -> None:
+def _dynamics(out_dir: Path, console: Console) -> list[str]:
+    """Bifurcation diagram of SPM 1 in propeller thrust and the FPSO region chart."""
+    from .analysis.regions import region_grid
+    from .analysis.spm_continuation import continuation
+
+    loaded = api.load("bernitsas1986-spm1")
+    ds = continuation(loaded.system, "propeller_scale", (0.0, 4.0), 0.02,
+                      case_hash=loaded.case_hash)
+    path = write_dataset(ds, out_dir / "bernitsas1986-spm1_continuation.nc")
+    plot_dataset(ds, path)
+    found = ", ".join(f"{k} at {m:.4f}" for k, m in zip(ds.special_kind.values,
+                                                         ds.special_mu.values, strict=True))
+    console.print(f"[bold]bernitsas1986-spm1[/] continued in propeller thrust: {found}")
+    chart = region_grid(1.0, np.linspace(0.30, 0.50, 11), np.linspace(400.0, 2000.0, 9))
+    path = write_dataset(chart, out_dir / "garzarios1997-fpso_chart_PH1.nc")
+    plot_dataset(chart, path)
+    regions = ", ".join(sorted({str(r) for r in chart.region.values.ravel()}))
+    console.print(f"[bold]garzarios1997-fpso[/] region chart at 1 % ABS: regions {regions}")
+    return [f"| SPM 1, continuation in propeller thrust | {found} |",
+            f"| Garza-Rios & Bernitsas FPSO, region chart at 1 % ABS | regions {regions} |"]
+
+
+def _summary(out_dir: Path, rows, lines, moor_lines, dyn_lines) -> None:
     text = ["# moorsim demo: Bernitsas & Papoulias (1986) SPM cases", "",
             "## Critical points and stability", "",
             "| case | # | x/L | y/L | psi [rad] | l/L | T' | type | unstable modes |",
@@ -109,4 +132,5 @@ def _summary(out_dir: Path, rows, lines, moor_lines) -> None:
     text += ["## Mooring statics", "", "| case | x [m] | y [m] | heading [deg] | "
              "max fairlead tension [kN] | max utilisation |", "|---|---|---|---|---|---|",
              *moor_lines, ""]
+    text += ["## Bifurcations", "", "| study | result |", "|---|---|", *dyn_lines, ""]
     (out_dir / "summary.md").write_text("\n".join(text))
