@@ -346,55 +346,46 @@ def continue_(case: CaseArg,
 
 @app.command()
 def chart(case: CaseArg,
-          pretension: Annotated[float, typer.Option(help="horizontal pretension [% ABS]")] = 1.0,
-          nx: Annotated[int, typer.Option(help="turret positions 0.30-0.50 L")] = 11,
-          nh: Annotated[int, typer.Option(help="depths 400-2000 m")] = 9,
+          param: Annotated[list[str] | None, typer.Option(
+              "--param", help="SPM cases: two dotted.key=start:stop:n grids")] = None,
+          set_: SetOpt = None,
+          pretension: Annotated[float, typer.Option(
+              help="garzarios1997-fpso: horizontal pretension [% ABS]")] = 1.0,
+          nx: Annotated[int, typer.Option(help="FPSO: turret positions 0.30-0.50 L")] = 11,
+          nh: Annotated[int, typer.Option(help="FPSO: depths 400-2000 m")] = 9,
           output: Annotated[Path | None, typer.Option("-o", "--output",
                                                       help="write NetCDF")] = None) -> None:
-    """Region chart (I-V) of a turret mooring over turret position and depth, by grid
-    classification. This version supports the built-in case garzarios1997-fpso."""
-    from .analysis.regions import region_grid
+    """A two-parameter chart by grid classification: regions I-V of the turret FPSO
+    (garzarios1997-fpso) over turret position and depth, or, for an SPM case, the number
+    of equilibria and of stable ones over two case fields."""
     from .plot import plot_dataset
 
-    if case != "garzarios1997-fpso":
-        raise MoorsimError(f"chart: case {case!r} is not supported yet; the built-in turret "
-                           "case is garzarios1997-fpso")
-    if nx < 2 or nh < 2:
-        raise MoorsimError(f"chart: --nx {nx} and --nh {nh} must both be >= 2")
-    ds = region_grid(pretension, np.linspace(0.30, 0.50, nx), np.linspace(400, 2000, nh))
-    path = output or api.default_output(case, f"chart_PH{pretension:g}")
+    if case == "garzarios1997-fpso":
+        from .analysis.regions import region_grid
+
+        if nx < 2 or nh < 2:
+            raise MoorsimError(f"chart: --nx {nx} and --nh {nh} must both be >= 2")
+        ds = region_grid(pretension, np.linspace(0.30, 0.50, nx), np.linspace(400, 2000, nh))
+        path = output or api.default_output(case, f"chart_PH{pretension:g}")
+        found = sorted({str(r) for r in ds.region.values.ravel()})
+        summary = f"regions found: {', '.join(found)}"
+    else:
+        from .analysis.sweep import parse_range
+        from .analysis.sweep import sweep as run
+
+        if casefile.case_kind(case) != "spm" or not param or len(param) != 2:
+            raise MoorsimError("chart: give an SPM case with exactly two --param "
+                               "dotted.key=start:stop:n, or the case garzarios1997-fpso")
+        params = dict(parse_range(p) for p in param)
+        path = output or api.default_output(Path(case).stem, "chart")
+        ds = run(case, params, path, "stability", base_overrides=set_)
+        ds.attrs["analysis"] = "chart-spm"
+        counts = sorted({int(v) for v in np.nan_to_num(ds.n_equilibria.values, nan=-1).ravel()})
+        summary = f"numbers of equilibria found: {counts}"
     write_dataset(ds, path)
     for png in plot_dataset(ds, path):
         out.print(f"wrote {png}")
-    found = sorted({str(r) for r in ds.region.values.ravel()})
-    out.print(f"regions found: {', '.join(found)}; wrote {path}")
-
-
-@app.command()
-def sweep(case: CaseArg,
-          param: Annotated[list[str], typer.Option(
-              "--param", help="dotted.key=start:stop:n (repeatable): the grid")],
-          set_: SetOpt = None,
-          analysis: Annotated[str, typer.Option(help="stability or simulate")] = "stability",
-          scheduler: Annotated[str | None, typer.Option(
-              help="Dask scheduler address; default: run here")] = None,
-          output: Annotated[Path | None, typer.Option("-o", "--output",
-                                                      help="NetCDF result")] = None) -> None:
-    """Sweep case fields over a grid, every point an analysis; filled point by point on
-    disk (a rerun resumes), locally or on a Dask cluster."""
-    from .analysis.sweep import parse_range
-    from .analysis.sweep import sweep as run
-
-    params = dict(parse_range(p) for p in param)
-    path = output or api.default_output(Path(case).stem, "sweep")
-    with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn(
-            "{task.completed}/{task.total}"), TimeElapsedColumn(), console=err,
-            transient=True) as bar:
-        task = bar.add_task(f"sweeping {case}", total=None)
-        ds = run(case, params, path, analysis, scheduler,
-                 lambda done, total: bar.update(task, completed=done, total=total), set_)
-    failed = int((ds.status.values != "ok").sum())
-    out.print(f"[bold]{case}[/]: {ds.status.size} points, {failed} failed; wrote {path}")
+    out.print(f"{summary}; wrote {path}")
 
 
 @app.command()

@@ -161,7 +161,15 @@ def test_chart_of_the_turret_fpso(tmp_path):
     assert res.returncode == 0, res.stderr
     assert (tmp_path / "ch_chart.png").exists() and "regions found" in res.stdout
     bad = run("chart", "bernitsas1986-spm1")
-    assert bad.returncode == 2 and "not supported yet" in bad.stderr
+    assert bad.returncode == 2 and "exactly two --param" in bad.stderr
+
+
+def test_chart_of_an_spm_case(tmp_path):
+    out = tmp_path / "spm.nc"
+    res = run("chart", "bernitsas1986-spm1", "--param", "vessel.fairlead_x_m=20:35:3",
+              "--param", "current.speed_kn=1:3:3", "-o", str(out))
+    assert res.returncode == 0, res.stderr
+    assert (tmp_path / "spm_chart.png").exists() and "numbers of equilibria" in res.stdout
 
 
 def test_sweep_command(tmp_path):

@@ -206,6 +206,29 @@ def plot_regions(ds: xr.Dataset, out: Path) -> list[Path]:
     return [path]
 
 
+def plot_spm_chart(ds: xr.Dataset, out: Path) -> list[Path]:
+    """Number of equilibria / stable equilibria over two case fields."""
+    plt = _pyplot()
+    a, b = list(ds.n_equilibria.dims)
+    n = ds.n_equilibria.values
+    fig, ax = plt.subplots(figsize=(7, 5))
+    mesh = ax.pcolormesh(ds[a].values, ds[b].values, n.T, shading="nearest", cmap="viridis")
+    for i, x in enumerate(ds[a].values):
+        for j, y in enumerate(ds[b].values):
+            if np.isfinite(n[i, j]):
+                ax.text(x, y, f"{int(n[i, j])}/{int(ds.n_stable.values[i, j])}",
+                        ha="center", va="center", fontsize=7, color="w")
+    fig.colorbar(mesh, ax=ax, label="number of equilibria")
+    ax.set_xlabel(a)
+    ax.set_ylabel(b)
+    ax.set_title(f"{ds.attrs.get('case', '')}: equilibria / stable", fontsize=9)
+    fig.tight_layout()
+    path = out.with_name(out.stem + "_chart.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [path]
+
+
 def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
     """Plot a result dataset by its kind (``analysis`` attribute); returns the PNG paths."""
     kind = ds.attrs.get("analysis")
@@ -221,6 +244,8 @@ def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
         return plot_continuation(ds, Path(out))
     if kind == "regions":
         return plot_regions(ds, Path(out))
+    if kind == "chart-spm":
+        return plot_spm_chart(ds, Path(out))
     raise ResultFileError(f"cannot plot a dataset of analysis {kind!r}; "
                           "plottable: simulate, stability, equilibria, statics, simulate-mooring, "
-                          "continuation, regions")
+                          "continuation, regions, chart-spm")
