@@ -389,6 +389,33 @@ def chart(case: CaseArg,
 
 
 @app.command()
+def sweep(case: CaseArg,
+          param: Annotated[list[str], typer.Option(
+              "--param", help="dotted.key=start:stop:n (repeatable): the grid")],
+          set_: SetOpt = None,
+          analysis: Annotated[str, typer.Option(help="stability or simulate")] = "stability",
+          scheduler: Annotated[str | None, typer.Option(
+              help="Dask scheduler address; default: run here")] = None,
+          output: Annotated[Path | None, typer.Option("-o", "--output",
+                                                      help="NetCDF result")] = None) -> None:
+    """Sweep case fields over a grid, every point an analysis; filled point by point on
+    disk (a rerun resumes), locally or on a Dask cluster."""
+    from .analysis.sweep import parse_range
+    from .analysis.sweep import sweep as run
+
+    params = dict(parse_range(p) for p in param)
+    path = output or api.default_output(Path(case).stem, "sweep")
+    with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn(
+            "{task.completed}/{task.total}"), TimeElapsedColumn(), console=err,
+            transient=True) as bar:
+        task = bar.add_task(f"sweeping {case}", total=None)
+        ds = run(case, params, path, analysis, scheduler,
+                 lambda done, total: bar.update(task, completed=done, total=total), set_)
+    failed = int((ds.status.values != "ok").sum())
+    out.print(f"[bold]{case}[/]: {ds.status.size} points, {failed} failed; wrote {path}")
+
+
+@app.command()
 def plot(result: Annotated[Path, typer.Argument(help="a moorsim NetCDF result file")],
          output: Annotated[Path | None, typer.Option(
              "-o", "--output", help="PNG path prefix (default: next to the result)")] = None

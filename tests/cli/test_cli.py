@@ -183,3 +183,11 @@ def test_sweep_command(tmp_path):
     assert again.returncode == 0  # resumes: everything on disk already
     bad = run("sweep", "bernitsas1986-spm1", "--param", "vessel.beam_m=1:2:2")
     assert bad.returncode == 2 and "no field 'beam_m'" in bad.stderr
+
+
+def test_every_documented_command_exists():
+    res = run("--help")
+    assert res.returncode == 0
+    for command in ("cases", "equilibria", "stability", "simulate", "plot", "demo", "lines",
+                    "statics", "export", "continue", "chart", "sweep"):
+        assert command in res.stdout, command
