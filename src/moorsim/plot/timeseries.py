@@ -19,6 +19,17 @@ def _pyplot():
     return plt
 
 
+def _finish(fig, out: Path, suffix: str) -> Path:
+    """Lay out, save next to ``out`` as ``<stem><suffix>.png`` and close a figure."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    path = out.with_name(out.stem + suffix + ".png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def plot_simulation(ds: xr.Dataset, out: Path) -> list[Path]:
     """Offset y/L, distance x/L, drift angle psi and tension against nondimensional time,
     and the x-y trajectory with the equilibria (when stored), as the paper's Figs. 2-12."""
@@ -34,10 +45,7 @@ def plot_simulation(ds: xr.Dataset, out: Path) -> list[Path]:
         ax.grid(alpha=0.3)
     axes[-1].set_xlabel("dimensionless time t Uc/L")
     axes[0].set_title(title, fontsize=9)
-    fig.tight_layout()
-    first = out.with_name(out.stem + "_timeseries.png")
-    fig.savefig(first, dpi=110)
-    plt.close(fig)
+    first = _finish(fig, out, "_timeseries")
     fig, ax = plt.subplots(figsize=(6, 5))
     ax.plot(ds.x_L.values, ds.y_L.values, lw=0.7)
     ax.plot(ds.x_L.values[:1], ds.y_L.values[:1], "go", label="start")
@@ -52,10 +60,7 @@ def plot_simulation(ds: xr.Dataset, out: Path) -> list[Path]:
     ax.set_title(f"{ds.attrs.get('case', '')}: trajectory", fontsize=9)
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    second = out.with_name(out.stem + "_trajectory.png")
-    fig.savefig(second, dpi=110)
-    plt.close(fig)
+    second = _finish(fig, out, "_trajectory")
     return [first, second]
 
 
@@ -84,11 +89,7 @@ def plot_stability(ds: xr.Dataset, out: Path) -> list[Path]:
     if has_eig:
         ax2.legend(fontsize=8)
     fig.suptitle(f"{ds.attrs.get('case', '')}: equilibria and eigenvalues", fontsize=10)
-    fig.tight_layout()
-    path = out.with_name(out.stem + "_equilibria.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return [path]
+    return [_finish(fig, out, "_equilibria")]
 
 
 def plot_statics(ds: xr.Dataset, out: Path) -> list[Path]:
@@ -117,11 +118,7 @@ def plot_statics(ds: xr.Dataset, out: Path) -> list[Path]:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     fig.suptitle(f"{ds.attrs.get('case', '')}: static equilibrium", fontsize=10)
-    fig.tight_layout()
-    path = out.with_name(out.stem + "_lines.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return [path]
+    return [_finish(fig, out, "_lines")]
 
 
 def plot_moored(ds: xr.Dataset, out: Path) -> list[Path]:
@@ -141,11 +138,7 @@ def plot_moored(ds: xr.Dataset, out: Path) -> list[Path]:
     for ax in axes:
         ax.grid(alpha=0.3)
     axes[0].set_title(f"{ds.attrs.get('case', '')}: moored-vessel motions", fontsize=9)
-    fig.tight_layout()
-    path = out.with_name(out.stem + "_timeseries.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return [path]
+    return [_finish(fig, out, "_timeseries")]
 
 
 def plot_continuation(ds: xr.Dataset, out: Path) -> list[Path]:
@@ -173,11 +166,7 @@ def plot_continuation(ds: xr.Dataset, out: Path) -> list[Path]:
     ax.grid(alpha=0.3)
     if ds.sizes.get("special", 0):
         ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = out.with_name(out.stem + "_diagram.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return [path]
+    return [_finish(fig, out, "_diagram")]
 
 
 def plot_regions(ds: xr.Dataset, out: Path) -> list[Path]:
@@ -199,11 +188,7 @@ def plot_regions(ds: xr.Dataset, out: Path) -> list[Path]:
     ax.set_xlabel("turret position D_cc/L (from midship)")
     ax.set_ylabel("water depth h [m]")
     ax.set_title(f"{ds.attrs.get('case', '')}: regions I-V", fontsize=9)
-    fig.tight_layout()
-    path = out.with_name(out.stem + "_chart.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return [path]
+    return [_finish(fig, out, "_chart")]
 
 
 def plot_spm_chart(ds: xr.Dataset, out: Path) -> list[Path]:
@@ -222,11 +207,7 @@ def plot_spm_chart(ds: xr.Dataset, out: Path) -> list[Path]:
     ax.set_xlabel(a)
     ax.set_ylabel(b)
     ax.set_title(f"{ds.attrs.get('case', '')}: equilibria / stable", fontsize=9)
-    fig.tight_layout()
-    path = out.with_name(out.stem + "_chart.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return [path]
+    return [_finish(fig, out, "_chart")]
 
 
 def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
