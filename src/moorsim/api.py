@@ -27,7 +27,7 @@ class Loaded:
 def load(name_or_path: str, overrides: list[str] | None = None) -> Loaded:
     """Read a case by bundled name or path, apply ``--set`` overrides, assemble it."""
     spec = casefile.load_spec(name_or_path, overrides)
-    case = casefile.load_case(name_or_path, overrides)
+    case = casefile.spm_model(spec, name_or_path)
     return Loaded(case, assemble(case), casefile.case_hash(spec))
 
 

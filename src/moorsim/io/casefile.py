@@ -313,13 +313,17 @@ def load_spec(name_or_path: str, overrides: list[str] | None = None) -> CaseSpec
     return validate(apply_overrides(raw, overrides), f"case {name_or_path}")
 
 
-def load_case(name_or_path: str, overrides: list[str] | None = None) -> SPMCase:
-    """Read, override, validate and convert a case (bundled name or path) to the SI model."""
-    spec = load_spec(name_or_path, overrides)
+def spm_model(spec: CaseSpec, source: str) -> SPMCase:
+    """The SI model of a validated SPM case; the current must flow (analyses scale by it)."""
     if spec.current.speed_mps == 0 or spec.current.speed_kn == 0:
-        raise CaseError(f"case {name_or_path}: field 'current' speed is 0; the SPM analyses "
+        raise CaseError(f"case {source}: field 'current' speed is 0; the SPM analyses "
                         "scale by the current speed, give a speed > 0")
     return to_model(spec)
+
+
+def load_case(name_or_path: str, overrides: list[str] | None = None) -> SPMCase:
+    """Read, override, validate and convert a case (bundled name or path) to the SI model."""
+    return spm_model(load_spec(name_or_path, overrides), name_or_path)
 
 
 def _type_name(annotation) -> str:
