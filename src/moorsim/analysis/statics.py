@@ -31,7 +31,7 @@ def _shapes(ms: MooringSystem, res: StaticResult, n: int = 60) -> np.ndarray:
             pts[i, :, 0], pts[i, :, 1] = anchor[0] + s * u[0], anchor[1] + s * u[1]
             pts[i, :, 2] = z
             continue
-        code = int(_profile(ms, res, i))
+        code = int(cat.profile[i])
         x, z = shape(code, cat.HF[i], cat.VF[i], cat.HA[i], cat.VA[i], cat.LBot[i],
                      a["L"][i], a["ea"][i], a["w"][i], a["cb"][i], xf, fair[2] - anchor[2], n)
         pts[i, :, 0] = anchor[0] + x * u[0]
@@ -62,17 +62,6 @@ def _multisegment_shape(ms, line, xf, z_fair, n):
     s_cat, z_cat = np.concatenate(s_all), np.concatenate(z_all)
     idx = np.linspace(0, s_cat.size - 1, n).round().astype(int)
     return s_cat[idx], z_cat[idx]
-
-
-def _profile(ms: MooringSystem, res: StaticResult, i: int) -> int:
-    from ..physics.catenary import catenary
-
-    a = ms.arrays()
-    fair = res.loads.fairleads[i]
-    d = fair[:2] - a["anchor"][i, :2]
-    one = catenary(np.hypot(*d), fair[2] - a["anchor"][i, 2], a["L"][i], a["ea"][i],
-                   a["w"][i], a["cb"][i])
-    return int(one.profile)
 
 
 def statics(ms: MooringSystem, load=(0.0, 0.0, 0.0), name: str = "", case_hash: str = "",

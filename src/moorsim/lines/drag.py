@@ -67,12 +67,9 @@ def system_drag(ms, loads, q, velocity, current=(0.0, 0.0), share: float = 1.0) 
         xf = float(np.hypot(*d))
         u = d / xf if xf > 0 else np.array([1.0, 0.0])
         if line.segments is None:
-            from ..physics.catenary import catenary
-
-            prof = int(catenary(xf, fair[2] - anchor[2], a["L"][i], a["ea"][i], a["w"][i],
-                                a["cb"][i]).profile)
-            s, z = shape(prof, cat.HF[i], cat.VF[i], cat.HA[i], cat.VA[i], cat.LBot[i],
-                         a["L"][i], a["ea"][i], a["w"][i], a["cb"][i], xf, fair[2] - anchor[2])
+            s, z = shape(int(cat.profile[i]), cat.HF[i], cat.VF[i], cat.HA[i], cat.VA[i],
+                         cat.LBot[i], a["L"][i], a["ea"][i], a["w"][i], a["cb"][i], xf,
+                         fair[2] - anchor[2])
         else:
             s, z = np.linspace(0.0, xf, 30), np.linspace(0.0, fair[2] - anchor[2], 30)
         pts = np.column_stack([anchor[0] + s * u[0], anchor[1] + s * u[1], anchor[2] + z])

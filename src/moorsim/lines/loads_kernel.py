@@ -12,7 +12,7 @@ from ..physics.catenary_kernel import oriented
 
 @njit(cache=True, error_model="numpy")
 def loads(q, mode, tpos, anchor, fair, L, ea, w, cb, out_total, out_jac, out_pos, out_cat,
-          out_k):
+          out_k, out_code):
     """Loads on the vessel at q = (x, y, psi[, theta]).
 
     mode 0: spread (fairleads in body axes); 1: locked turret at body ``tpos``; 2: free
@@ -54,6 +54,7 @@ def loads(q, mode, tpos, anchor, fair, L, ea, w, cb, out_total, out_jac, out_pos
         ux, uy = (dx / xf, dy / xf) if xf > 0.0 else (1.0, 0.0)
         code = oriented(xf, pz - anchor[i, 2], L[i], ea[i], w[i], cb[i], r, kk, work)
         worst = min(worst, code)
+        out_code[i] = code
         for j in range(5):
             out_cat[i, j] = r[j]
         out_k[i] = kk

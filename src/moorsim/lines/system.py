@@ -154,19 +154,20 @@ def line_loads(ms: MooringSystem, q, turret_position=None) -> LineLoads:
     pos, res, k = np.empty((m, 3)), np.empty((m, 5)), np.empty((m, 2, 2))
     single = ~a["multi"]
     sub = a["single"]
-    ps, rs, ks = np.empty((int(single.sum()), 3)), np.empty((int(single.sum()), 5)), \
-        np.empty((int(single.sum()), 2, 2))
+    ms_ = int(single.sum())
+    ps, rs, ks = np.empty((ms_, 3)), np.empty((ms_, 5)), np.empty((ms_, 2, 2))
+    cs = np.empty(ms_, dtype=np.int64)
     worst = loads_kernel.loads(q, mode, tpos, sub["anchor"], sub["fair"], sub["L"], sub["ea"],
-                               sub["w"], sub["cb"], total, jac, ps, rs, ks)
+                               sub["w"], sub["cb"], total, jac, ps, rs, ks, cs)
     if worst < 0 or not np.all(np.isfinite(rs)):
         d = ps[:, :2] - sub["anchor"][:, :2]
         catenary(np.hypot(d[:, 0], d[:, 1]), ps[:, 2] - sub["anchor"][:, 2], sub["L"],
                  sub["ea"], sub["w"], sub["cb"], names=a["names"][single])  # names the line
-    pos[single], res[single], k[single] = ps, rs, ks
+    code = np.zeros(m, dtype=np.int64)  # 0: a multi-segment line (several profiles)
+    pos[single], res[single], k[single], code[single] = ps, rs, ks, cs
     for i in np.flatnonzero(a["multi"]):
         pos[i], res[i], k[i] = _add_multisegment(ms, ms.lines[i], q, mode, tpos, total, jac)
-    cat = CatenaryResult(res[:, 0], res[:, 1], res[:, 2], res[:, 3], res[:, 4],
-                         np.zeros(m, dtype=int), k)
+    cat = CatenaryResult(res[:, 0], res[:, 1], res[:, 2], res[:, 3], res[:, 4], code, k)
     d = pos[:, :2] - a["anchor"][:, :2]
     u = d / np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-300)[:, None]
     forces = np.column_stack([-cat.HF * u[:, 0], -cat.HF * u[:, 1], -cat.VF])
