@@ -137,14 +137,13 @@ class SPMSystem:
             k = pv["propeller_scale"]
             fx, fy, mz = fx + k * px, fy + k * py, mz + k * pz
         if self.case.wind is not None:
-            wind = self.case.wind
-            wind = type(wind)(**{**wind.__dict__, "speed_mps": pv["wind_speed"],
-                                 "direction_rad": pv["wind_direction"]})
+            wind = dataclasses.replace(self.case.wind, speed_mps=pv["wind_speed"],
+                                       direction_rad=pv["wind_direction"])
             wx, wy, wz = wind_load(wind, self.length_m, psi, ground_u, ground_v)
             fx, fy, mz = fx + wx, fy + wy, mz + wz
         if self.case.drift is not None:
-            drift = type(self.case.drift)(pv["drift_force"], pv["drift_direction"],
-                                          self.case.drift.moment_Nm)
+            drift = dataclasses.replace(self.case.drift, force_N=pv["drift_force"],
+                                        direction_rad=pv["drift_direction"])
             dx, dy, dz = drift_load(drift, psi)
             fx, fy, mz = fx + dx, fy + dy, mz + dz
         return fx, fy, mz
