@@ -126,3 +126,79 @@ def test_case_with_inertia_adds_rao_and_drift(tmp_path):
     again, _ = run_case("hydro-barge", [*SMALL, "inertia.radii_of_gyration_m=[3.0, 6.0, 6.0]"],
                         tmp_path)
     np.testing.assert_array_equal(again.drift_force.values, ds.drift_force.values)
+
+
+# --------------------------------------------------------------------------- finite depth
+
+DEPTH = 10.0  # keel clearance 0.6 of the depth: Prony Delhommeau at kh 0.88 and 2.33
+SHALLOW_OMEGA = np.array([0.8, 1.5])
+
+
+@pytest.fixture(scope="module")
+def shallow_drift(barge):
+    return mean_drift(barge, SHALLOW_OMEGA, [0.0, np.pi / 2], water_depth=DEPTH, rho=RHO, g=G,
+                      radii_of_gyration=RADII, center_of_mass=[0.0, 0.0, 0.0], lid=True,
+                      cache=False)
+
+
+@pytest.mark.parametrize("which", ["deep", "shallow"])
+def test_far_field_damping_matches_the_pressure_damping(barge, drift, shallow_drift, which):
+    # energy flux of the Kochin function against pressure integration; measured 0.2-3.8 %
+    # deep at kL 0.33 and 4.6, 0.2-2.5 % at kh 0.88 and 2.33 (the finite-depth coefficient
+    # m / ((m^2 - nu^2) h + nu) is 0.93 at kh 0.88: without it the far field is 7 % off).
+    # Deep, kL 12.7 (kT 2.5): heave 6.1x and pitch 2.2x the pressure damping, which is
+    # then a small difference of large pressures (true heave damping ~ exp(-2kT)): not
+    # compared
+    ds, depth, omega = ((drift, np.inf, OMEGA) if which == "deep"
+                        else (shallow_drift, DEPTH, SHALLOW_OMEGA))
+    db = solve(barge, omega, [0.0], water_depth=depth, rho=RHO, g=G, lid=True, cache=False)
+    rows = [0, 1]  # deep: kL 0.33 and 4.6; shallow: both
+    direct = np.einsum("wii->wi", db.radiation_damping.values)[rows]
+    far = ds.far_field_damping.values[rows]
+    big = direct > 0.05 * direct.max(axis=0)  # modes that radiate at that frequency
+    print(which, "far / pressure damping:", np.round(far / direct, 4).tolist(), big.tolist())
+    np.testing.assert_allclose(far[big], direct[big], rtol=0.04)
+
+
+def test_scaled_kochin_conserves_energy_in_finite_depth(barge):
+    # optical theorem of a fixed body: coef1 Im(i H(beta)) = -coef2 int |H|^2 with
+    # Capytaine's coefficients holds for H / tanh(kh) (moorsim.hydro.drift docstring);
+    # measured 0.3 % at kh 0.88, while Capytaine's own Kochin function is off by tanh(kh)
+    from capytaine.post_pro import compute_kochin
+
+    from moorsim.hydro import panel
+    from moorsim.hydro.energy import kochin_scale
+
+    w, beta = 0.8, np.pi / 2
+    prep = panel.prepare_body(barge, water_depth=DEPTH, lid=True, omega_max=w, g=G)
+    options = panel.SolverOptions()
+    freq = panel.plan_frequencies(np.array([w]), DEPTH, G, options)[0]
+    solver = panel.Solvers(options)[freq.green_function]
+    pb = cpt.DiffractionProblem(body=prep.body, omega=w, wave_direction=beta,
+                                water_depth=DEPTH, rho=RHO, g=G)
+    res = panel.run_problem(solver, pb, freq, keep_details=True)
+    theta = np.linspace(0.0, 2 * np.pi, 721)
+    h_raw = 1j * compute_kochin(res, theta)
+    h_beta = 1j * compute_kochin(res, np.array([beta]))[0]
+    m, nu = freq.wavenumber, w**2 / G
+    coef1 = 2 * np.pi * RHO * w
+    coef2 = 2 * np.pi * RHO * m * nu**2 / ((m**2 - nu**2) * DEPTH + nu)
+    s = kochin_scale(freq.wavenumber, freq.depth)
+    assert s == pytest.approx(1.0 / np.tanh(m * DEPTH))
+    linear = -coef1 * (s * h_beta).imag
+    quadratic = coef2 * np.trapezoid(np.abs(s * h_raw) ** 2, theta)
+    assert linear == pytest.approx(quadratic, rel=0.01)
+    unscaled = coef2 * np.trapezoid(np.abs(h_raw) ** 2, theta) / (-coef1 * h_beta.imag)
+    assert unscaled == pytest.approx(np.tanh(m * DEPTH), rel=0.01)
+
+
+def test_finite_depth_beam_sea_drift_near_the_reflection_limit(shallow_drift):
+    sway = shallow_drift.drift_force.sel(influenced_dof="Sway", wave_direction=np.pi / 2).values
+    kh = np.array([hulls.wavenumber(w, DEPTH, G) * DEPTH for w in SHALLOW_OMEGA])
+    limit = RHO * G / 2 * L * (1 + 2 * kh / np.sinh(2 * kh))  # full reflection, depth h
+    ratio = sway / limit
+    # measured 0.0075 at kh 0.88 (long waves pass) and 0.87 at kh 2.33 (mostly
+    # reflected); Capytaine's unscaled formula gives 0.0049 and 0.856 here (at kh 0.88
+    # the drift of this barge is 1.5x Capytaine's)
+    print("finite-depth sway drift / reflection limit:", ratio)
+    assert 0.0 < ratio[0] < 0.05 and 0.7 < ratio[1] < 1.0

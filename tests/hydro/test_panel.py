@@ -236,3 +236,26 @@ def test_lid_run_and_irregular_frequency_warning(barge, caplog):
     a33 = [ds.added_mass.sel(radiating_dof="Heave", influenced_dof="Heave").values[0]
            for ds in (bare, lidded)]
     assert a33[1] == pytest.approx(a33[0], rel=0.05)
+
+
+def test_small_keel_clearance_uses_prony_which_passes_the_energy_check():
+    """The 310 m tanker hull in water 1.2 T (keel clearance 0.17 of the depth): 'auto'
+    keeps the Prony Delhommeau below low_kh, whose pressure damping matches the radiated
+    energy flux; FinGreen3D, forced, does not (module docstring). Measured far / pressure
+    damping, surge..yaw: Prony 1.023 / 1.010 / 0.994 / 0.949 / 0.982 / 1.013 at 0.08 rad/s
+    (0.2 rad/s within 0.6 % of these); FinGreen3D at 0.2 rad/s 0.965 / 0.983 / 0.935 /
+    0.17 / 0.976 / 0.996 (its heave damping is also 41 % above the Haskind value)."""
+    mesh = hulls.ship_hull(310.0, 47.17, 18.9, 0.85, panel_size=7.2, symmetry=True)
+    kw = dict(water_depth=22.68, lid=True, cache=False)
+    auto = panel.solve(mesh, [0.08, 0.2], [0.0], **kw)
+    assert auto.green_function.values.tolist() == [panel.PRONY, panel.PRONY]
+    b = np.einsum("wii->wi", auto.radiation_damping.values)
+    ratio = auto.far_field_damping.values / b
+    print("Prony: far / pressure damping", np.round(ratio, 3).tolist())
+    assert auto.damping_check.values.all()
+    np.testing.assert_allclose(ratio, 1.0, atol=0.1)
+    fin = panel.solve(mesh, [0.2], [0.0], green_function="fingreen3d", **kw)
+    ratio = fin.far_field_damping.values / np.einsum("wii->wi", fin.radiation_damping.values)
+    print("FinGreen3D: far / pressure damping", np.round(ratio, 3).tolist())
+    assert fin.damping_check.values.tolist() == [False]
+    assert "Roll" in fin.damping_check.attrs["failed"]

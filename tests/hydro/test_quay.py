@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from moorsim.errors import CaseError
-from moorsim.hydro import hulls, panel, quay
+from moorsim.hydro import energy, hulls, panel, quay
 from moorsim.hydro.database import DOFS, empty_database, read_database, write_database
 
 L, B, T = 20.0, 8.0, 3.0
@@ -148,16 +148,26 @@ def test_damping_check_flags_negative_diagonal_damping(caplog, tmp_path):
     b[2, 2, 2] = -1.0  # heave at 1.2 rad/s, within the tolerance (3e6 * 1e-5 = 30)
     b[1, 0, 1] = b[1, 1, 0] = -5e6  # off-diagonal terms may be negative
     ds["radiation_damping"].values[:] = b
-    with caplog.at_level(logging.WARNING, logger="moorsim.hydro.quay"):
-        quay.check_damping(ds)
+    with caplog.at_level(logging.WARNING, logger="moorsim.hydro.energy"):
+        energy.check_damping(ds)
     assert ds.damping_check.values.tolist() == [False, True, True, True]
     assert "0.05 rad/s: Sway -1e+05" in caplog.text and "Heave" not in caplog.text
     b[2, 2, 2] = -100.0
     ds["radiation_damping"].values[:] = b
-    assert quay.check_damping(ds).damping_check.values.tolist() == [False, True, False, True]
+    assert energy.check_damping(ds).damping_check.values.tolist() == [False, True, False, True]
     assert "1.2 rad/s: Heave" in ds.damping_check.attrs["failed"]
     back = read_database(write_database(ds, tmp_path / "db.nc"))
     assert back.damping_check.values.tolist() == [False, True, False, True]
+    # the radiated energy flux: within 10 % of the mode's largest far-field value passes
+    b[0, 1, 1], b[2, 2, 2] = 2e6, 3e6
+    ds["radiation_damping"].values[:] = b
+    far = np.einsum("wii->wi", b)
+    far[3] = np.nan  # omega = inf: no far field
+    far[1, 4] *= 1.15  # pitch at 0.3 rad/s: 0.75e6 off, 15 % of max 5e6
+    far[2, 0] *= 1.05
+    ds["far_field_damping"] = (("omega", "radiating_dof"), far)
+    assert energy.check_damping(ds).damping_check.values.tolist() == [True, False, True, True]
+    assert "0.3 rad/s: Pitch 5e+06" in ds.damping_check.attrs["failed"]
 
 
 def test_solve_quay_runs_the_damping_check(barge):
@@ -166,19 +176,40 @@ def test_solve_quay_runs_the_damping_check(barge):
 
 
 def test_tanker_like_barge_in_shallow_water_near_a_wall(caplog):
-    """300 x 47 x 19 m barge in 22.68 m (keel clearance 0.19 T), 16.5 m from the wall, 274
-    panels: at 0.3 rad/s (Prony Delhommeau) every B_ii >= 0; at 0.05 rad/s (FinGreen3D,
-    kh 0.076) sway, roll and yaw come out negative (module docstring: near-cancellation of
-    ship and image plus the FinGreen3D damping error), which the energy check flags. If
-    a future Capytaine gets them right, the first assertion on 0.05 rad/s goes."""
+    """300 x 47 x 19 m barge in 22.68 m (keel clearance 0.16 of the depth), 16.5 m from
+    the wall, 274 panels, 0.05 rad/s (kh 0.076). FinGreen3D, which 'auto' no longer picks
+    at this clearance (moorsim.hydro.panel), gives negative sway, roll and yaw damping
+    (measured -9.2e5, -4.7e6, -1.3e8) while the radiated energy flux of the same solution
+    is positive (3.3e6, 5.6e7, 1.8e8): the energy check flags it. The Prony Delhommeau
+    that 'auto' picks gives positive sway, heave and yaw (6.0e4, 2.6e8, 6.7e7; far field
+    5.4e4, 3.4e8, 4.1e7; this coarse mesh is not converged near the seabed)."""
     mesh = hulls.box_barge(300.0, 47.0, 19.0, panel_size=12.0)
-    with caplog.at_level(logging.WARNING, logger="moorsim.hydro.quay"):
-        ds = quay.solve_quay(mesh, [0.05, 0.3], [np.pi], wall_distance=40.0,
-                             side="starboard", water_depth=22.68, lid=True, cache=False)
-    assert ds.green_function.values.tolist() == [panel.FINGREEN, panel.PRONY]
-    b = _diag(ds, "radiation_damping")
-    assert np.all(b[1] > 0.0)
-    assert ds.damping_check.values.tolist() == [False, True]
-    assert np.all(b[0, [1, 3, 5]] < 0.0)
-    assert "negative diagonal radiation damping" in caplog.text
-    assert ds.damping_check.attrs["failed"].startswith("0.05 rad/s: Sway")
+    kw = dict(wall_distance=40.0, side="starboard", water_depth=22.68, lid=True, cache=False)
+    auto = quay.solve_quay(mesh, [0.05], [np.pi], **kw)
+    assert auto.green_function.values.tolist() == [panel.PRONY]
+    assert np.all(_diag(auto, "radiation_damping")[0, [1, 2, 5]] > 0.0)
+    with caplog.at_level(logging.WARNING, logger="moorsim.hydro.energy"):
+        fin = quay.solve_quay(mesh, [0.05], [np.pi], green_function="fingreen3d", **kw)
+    b, far = _diag(fin, "radiation_damping")[0], fin.far_field_damping.values[0]
+    assert np.all(b[[1, 3, 5]] < 0.0) and np.all(far > 0.0)
+    assert fin.damping_check.values.tolist() == [False]
+    assert "fails the energy check" in caplog.text
+    assert fin.damping_check.attrs["failed"].startswith("0.05 rad/s: Sway")
+
+
+@pytest.mark.parametrize("depth", [np.inf, 8.0])
+def test_far_field_damping_beside_the_wall(barge, depth):
+    # the ship radiates half the energy of the ship-image pair (moorsim.hydro.energy);
+    # measured far / pressure damping at 0.8 and 1.4 rad/s, wall 7 m from the centreline:
+    # 0.92-1.04 deep and in 8 m (roll 0.92-0.96, yaw 0.948 deep at 0.8 rad/s, the rest
+    # within 4.1 %); both formulations give the same far field to round-off
+    kw = dict(wall_distance=7.0, water_depth=depth, cache=False)
+    sym = quay.solve_quay(barge, [0.8, 1.4], [np.pi / 3], **kw)
+    multi = quay.solve_quay(barge, [0.8, 1.4], [np.pi / 3], formulation="multibody", **kw)
+    far, b = sym.far_field_damping.values, _diag(sym, "radiation_damping")
+    print(depth, "far / pressure:", np.round(far / b, 3).tolist())
+    np.testing.assert_allclose(multi.far_field_damping.values, far, rtol=1e-8)
+    np.testing.assert_allclose(far, b, rtol=0.1)
+    keep = [0, 1, 2, 4, 5]  # all but roll: within 6 %
+    np.testing.assert_allclose(far[:, keep], b[:, keep], rtol=0.06)
+    assert sym.damping_check.values.all()

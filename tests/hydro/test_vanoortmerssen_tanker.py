@@ -44,9 +44,9 @@ def test_heave_constant_added_mass_matches_table_4_2(tanker):
     a = tanker.added_mass_inf
     rho_v = 1025.0 * 235_000.0
     heave = float(a.sel(influenced_dof="Heave", radiating_dof="Heave")) / rho_v
-    assert heave == pytest.approx(TABLE_4_2["Heave"], rel=0.03)  # measured 3.708 (-0.9 %)
+    assert heave == pytest.approx(TABLE_4_2["Heave"], rel=0.03)  # measured 3.665 (-2.0 %)
     # the others differ with the hull form; measured ratios to Table 4.2: surge 0.77,
-    # sway 0.80, roll 0.78, pitch 1.13, yaw 0.62 -- all the same order of magnitude
+    # sway 0.80, roll 0.78, pitch 1.15, yaw 0.62 -- all the same order of magnitude
     for dof, value in TABLE_4_2.items():
         scale = rho_v * (1.0 if dof in ("Surge", "Sway", "Heave") else 310.0**2)
         ratio = float(a.sel(influenced_dof=dof, radiating_dof=dof)) / scale / value
@@ -58,8 +58,8 @@ def test_retardation_functions_have_the_thesis_shape(tanker):
         k = tanker.retardation.sel(influenced_dof=dof, radiating_dof=dof)
         ours = np.interp(THESIS_T, k.time.values, k.values)
         ref = np.asarray(thesis) * TONF
-        # measured correlation at 0-5 s: 0.96 / 0.98 / 0.98 / 0.96 / 0.96 (surge..pitch);
-        # K(0) ratios 1.66 / 1.22 / 0.81 / 1.08 / 0.58: the hull and the frequency range
+        # measured correlation at 0-5 s: 0.96 / 0.98 / 0.98 / 0.95 / 0.95 (surge..pitch);
+        # K(0) ratios 1.69 / 1.23 / 0.77 / 1.19 / 0.56: the hull and the frequency range
         # (0.05-1.2 rad/s, the tail beyond it extrapolated) set the peak
         assert np.corrcoef(ours, ref)[0, 1] > 0.9, dof
         assert 0.4 < ours[0] / ref[0] < 2.0, dof
@@ -70,8 +70,21 @@ def test_retardation_functions_have_the_thesis_shape(tanker):
 def test_database_consistency_is_reported(tanker):
     d = np.diagonal
     # A and B rebuilt from (A_inf, K) against the panel values (van Oortmerssen: 2 %);
-    # measured max over the diagonal: A 19 % (pitch), B 6.2 % (heave): the grid stops at
-    # 1.2 rad/s, so K's tail is extrapolated; the WAMIT data of the IEA semi (to 5 rad/s)
-    # give 2.0 % (tests/hydro/test_retardation.py)
-    assert np.all(d(tanker.consistency_added_mass.values) < 0.25)
-    assert np.all(d(tanker.consistency_damping.values) < 0.08)
+    # measured max over the diagonal, surge..yaw: A 2.0 / 2.2 / 5.1 / 0.8 / 0.9 / 1.8 %,
+    # B 1.3 / 1.9 / 2.8 / 1.4 / 1.1 / 1.7 %; the grid stops at 1.2 rad/s, so K's tail is
+    # extrapolated (the WAMIT data of the IEA semi, to 5 rad/s, give 2.0 %,
+    # tests/hydro/test_retardation.py). With FinGreen3D below kh 0.25 (before it was
+    # dropped at this keel clearance) the figures were 19 % and 6.2 %.
+    assert np.all(d(tanker.consistency_added_mass.values) < 0.07)
+    assert np.all(d(tanker.consistency_damping.values) < 0.04)
+
+
+def test_damping_passes_the_energy_check(tanker):
+    # pressure-integrated damping against the radiated energy flux: measured within
+    # 0.98-1.05 up to 0.9 rad/s for all six modes; above, heave and pitch (whose true
+    # damping is small there) drift to 1.85 and 1.54 at 1.2 rad/s, within the check
+    b = np.einsum("wii->wi", tanker.radiation_damping.values)
+    ratio = (tanker.far_field_damping / b).sel(omega=slice(0.0, 0.9))
+    assert np.all(np.abs(ratio.values - 1.0) < 0.06)
+    assert tanker.damping_check.values.all()
+    assert tanker.attrs["retardation_frequencies_dropped"] == 0

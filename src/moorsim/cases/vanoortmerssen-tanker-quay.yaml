@@ -15,15 +15,15 @@ hull:
   beam_m: 47.17
   draft_m: 18.9
   block_coefficient: 0.85
-frequencies:
-  omega_min_radps: 0.05
+frequencies:  # 0.02 rad/s steps: the gap resonances beside the wall are narrow
+  omega_min_radps: 0.02
   omega_max_radps: 1.2
-  count: 24
+  count: 60
 headings_deg: [180.0, 135.0, 90.0]
 retardation:
-  t_max_s: 60.0
+  t_max_s: 120.0  # K decays slowly beside the wall
   dt_s: 0.2
-panels_per_wavelength: 6.0
+panels_per_wavelength: 8.0
 quay:
   distance_m: 40.085  # B/2 + 16.5 m (OTC Fig. 5 ship-quay gap, low confidence)
   side: starboard

@@ -23,4 +23,4 @@ headings_deg: [180.0, 135.0, 90.0]
 retardation:
   t_max_s: 60.0
   dt_s: 0.2
-panels_per_wavelength: 6.0
+panels_per_wavelength: 8.0

@@ -66,7 +66,7 @@ def add_drift(ds: xr.Dataset, spec: HydroCaseSpec, mesh, omega: np.ndarray,
     drift = mean_drift(mesh, omega, beta, radii_of_gyration=spec.inertia.radii_of_gyration_m,
                        mass=spec.inertia.mass_kg, **kw)
     ds = ds.copy()
-    for name in ("rao", "drift_force", "inertia_matrix"):
+    for name in ("rao", "drift_force", "inertia_matrix", "far_field_damping"):
         var = drift[name]
         ds[name] = (var.dims, var.values, dict(var.attrs))
     ds.attrs.update(drift_mass=drift.attrs["mass"],

@@ -15,6 +15,9 @@ given in ``attrs["reference_point"]``):
   (WAMIT uses ``exp(+i omega t)``: its complex amplitudes are the conjugates); split
   into ``Froude_Krylov_force`` and ``diffraction_force`` where the source gives them;
 * ``hydrostatic_stiffness`` (influenced_dof, radiating_dof) [N/m, N, N m/rad];
+* panel-method databases add the energy check (:mod:`moorsim.hydro.energy`):
+  ``far_field_damping`` (omega, radiating_dof), the diagonal damping from the radiated
+  energy flux, and ``damping_check`` (omega), False where the damping fails it;
 * later stages add ``retardation`` (time, influenced_dof, radiating_dof) [N/m, N/rad,
   N m/m, N m/rad per second], ``added_mass_inf``, the far-field ``drift_force``
   (omega, wave_direction, influenced_dof) [N/m^2, N m/m^2] and the state-space

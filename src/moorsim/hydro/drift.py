@@ -22,10 +22,18 @@ diffracted waves. From these it returns
   load). Unidirectional regular waves: the diagonal ``wave_direction_k = wave_direction_l``
   of Capytaine's bidirectional output.
 
-Depth: Capytaine 3.0's formula has a finite-depth version (the ``cosh`` depth factor in
-the Kochin function and the finite-depth energy-flux coefficient), used here for the
-frequencies solved in finite depth; it is less validated in Capytaine than the deep-water
-one (the tests here check deep water against the short-wave reflection limit).
+Depth: Capytaine 3.0's finite-depth version (the ``cosh`` depth factor in the Kochin
+function, coefficients ``coef1 = 2 pi rho omega`` on the incident-scattered interference
+term and ``coef2 = 2 pi rho m nu^2 / ((m^2 - nu^2) h + nu)`` on the ``|H|^2`` term, ``m``
+the wavenumber, ``nu = omega^2 / g``) breaks energy conservation by the factor
+``tanh(m h)``: with the energy flux of :mod:`moorsim.hydro.energy` (which reproduces
+the pressure-integrated damping to 1-3 % at kh 0.88 and 2.33), the ``|H|^2`` coefficient
+must be ``coef2 / tanh^2(m h)``, and the optical theorem (energy balance of a fixed body)
+then needs ``coef1 / tanh(m h)``; that pair is consistent to 0.3 %, Capytaine's is off by
+``tanh(m h)`` (``tests/hydro/test_drift.py``). Both corrections follow from scaling every
+Kochin function by ``1 / tanh(m h)`` (:func:`moorsim.hydro.energy.kochin_scale`) before
+Capytaine's formula, which :func:`mean_drift` does (a no-op in deep water). On a box
+barge in 10 m of water the beam-sea drift at kh 0.88 is 1.5 times Capytaine's.
 
 Not available: omega = 0 and omega = inf (NaN rows), forward speed, a quay wall (the
 far-field formula needs open water all round), the ``direct`` BEM method (no sources).
@@ -48,6 +56,7 @@ from capytaine.bem.airy_waves import froude_krylov_force
 from capytaine.post_pro import compute_kochin, far_field_mean_drift_force, rao
 
 from ..errors import CaseError
+from . import energy
 from .database import DOFS
 from .panel import (
     LOW_KH,
@@ -61,6 +70,7 @@ from .panel import (
     cache_key,
     cached,
     check_body,
+    clearance_ratio,
     frequencies_and_headings,
     hydrostatic_stiffness,
     plan_frequencies,
@@ -118,7 +128,7 @@ def _drift_frequency(solver, prep: Body, freq: Frequency, beta_solve: np.ndarray
     """RAO (beta, dof) and drift (beta, [Fx, Fy, Mz about the origin]) at one omega."""
     n, nb = len(DOFS), beta_solve.size
     if not 0.0 < freq.omega < np.inf:
-        return np.full((nb, n), np.nan + 0j), np.full((nb, 3), np.nan)
+        return np.full((nb, n), np.nan + 0j), np.full((nb, 3), np.nan), np.full((n, 2), np.nan)
     added, damping = np.zeros((n, n)), np.zeros((n, n))
     k_rad = np.zeros((n, theta.size), complex)
     for i, dof in enumerate(DOFS):
@@ -138,6 +148,11 @@ def _drift_frequency(solver, prep: Body, freq: Frequency, beta_solve: np.ndarray
         fk = froude_krylov_force(pb)
         excitation[b] = [res.forces[d] + fk[d] for d in DOFS]
         k_diff[b] = compute_kochin(res, theta)
+    inner = (theta >= 0.0) & (theta <= 2 * np.pi)
+    flux = np.trapezoid(np.abs(k_rad[:, inner]) ** 2, theta[inner], axis=1)
+    far = energy.far_field_coefficient(freq.omega, freq.wavenumber, freq.depth, rho, g) * flux
+    scale = energy.kochin_scale(freq.wavenumber, freq.depth)
+    k_rad, k_diff = k_rad * scale, k_diff * scale
     dofs = list(DOFS)
     ds = xr.Dataset(
         {"added_mass": (("omega", "radiating_dof", "influenced_dof"), added[None]),
@@ -156,11 +171,11 @@ def _drift_frequency(solver, prep: Body, freq: Frequency, beta_solve: np.ndarray
     out = np.stack([drift[f"drift_force_{c}"].values[0][diag, diag]
                     for c in ("surge", "sway", "yaw")], axis=-1)
     imag = np.abs(out.imag).max(initial=0.0)
-    scale = np.abs(out.real).max(initial=0.0)
-    if imag > 1e-6 * max(scale, 1e-300):
+    size = np.abs(out.real).max(initial=0.0)
+    if imag > 1e-6 * max(size, 1e-300):
         LOG.debug("omega %.5g: drift imaginary part %.3g (real scale %.3g)", freq.omega,
-                  imag, scale)
-    return x.values[0], out.real
+                  imag, size)
+    return x.values[0], out.real, np.stack([np.diag(damping), far], axis=-1)
 
 
 def drift_database(prep: Body, omega: np.ndarray, beta: np.ndarray, water_depth: float,
@@ -182,7 +197,8 @@ def drift_database(prep: Body, omega: np.ndarray, beta: np.ndarray, water_depth:
     wrapped = np.mod(beta, 2 * np.pi)
     wrapped[np.isclose(wrapped, 2 * np.pi, rtol=0.0, atol=1e-12)] = 0.0
     beta_solve, back = np.unique(wrapped, return_inverse=True)
-    plan = plan_frequencies(omega, water_depth, g, options)
+    plan = plan_frequencies(omega, water_depth, g, options,
+                            clearance_ratio(prep.hull, water_depth))
     solvers = Solvers(options)
     t0 = time.perf_counter()
     results = run_frequencies(
@@ -192,6 +208,7 @@ def drift_database(prep: Body, omega: np.ndarray, beta: np.ndarray, water_depth:
         progress)
     x = np.stack([r[0] for r in results])[:, back]
     f = np.stack([r[1] for r in results])[:, back]
+    energy = np.stack([r[2] for r in results])  # (omega, dof, [pressure, far field])
     # yaw moment about the reference point: M_ref = M_origin - (r x F)_z
     rx, ry = prep.reference_point[:2]
     f[..., 2] -= rx * f[..., 1] - ry * f[..., 0]
@@ -203,7 +220,8 @@ def drift_database(prep: Body, omega: np.ndarray, beta: np.ndarray, water_depth:
         {"rao": (("omega", "wave_direction", "radiating_dof"), x),
          "drift_force": (("omega", "wave_direction", "influenced_dof"), drift),
          "inertia_matrix": (("influenced_dof", "radiating_dof"), inertia),
-         "drift_hydrostatic_stiffness": (("influenced_dof", "radiating_dof"), stiffness)},
+         "drift_hydrostatic_stiffness": (("influenced_dof", "radiating_dof"), stiffness),
+         "far_field_damping": (("omega", "radiating_dof"), energy[..., 1])},
         coords={"omega": omega, "wave_direction": beta, "radiating_dof": dofs,
                 "influenced_dof": dofs})
     ds["rao"].attrs.update(units="m/m, rad/m (per unit wave amplitude)",
@@ -213,6 +231,11 @@ def drift_database(prep: Body, omega: np.ndarray, beta: np.ndarray, water_depth:
         description="far-field (Kochin) mean drift force; surge, sway, yaw about the "
                     "reference point; NaN for heave, roll, pitch")
     ds["inertia_matrix"].attrs["units"] = "kg, kg m, kg m^2"
+    ds["far_field_damping"].attrs.update(
+        units="kg/s, kg m/s, kg m^2/s",
+        description="diagonal radiation damping B_jj from the radiated energy flux "
+                    "(Kochin function, module docstring): an energy check on the "
+                    "pressure-integrated radiation_damping")
     ds.attrs.update(
         rho=float(rho), g=float(g), water_depth=float(water_depth),
         reference_point=[float(v) for v in prep.reference_point],
@@ -244,8 +267,10 @@ def mean_drift(mesh_or_body, omega, wave_direction=0.0, water_depth: float = np.
     center_of_mass : centre of gravity [m], default the centre of buoyancy.
     n_theta : number of Kochin directions over the circle.
 
-    Returns a dataset with ``rao``, ``drift_force``, ``inertia_matrix`` and
-    ``drift_hydrostatic_stiffness`` (module docstring), cached like the panel database.
+    Returns a dataset with ``rao``, ``drift_force``, ``inertia_matrix``,
+    ``drift_hydrostatic_stiffness`` and ``far_field_damping`` (omega, radiating_dof; the
+    diagonal damping from the radiated energy flux, to check the pressure-integrated one)
+    (module docstring), cached like the panel database.
     """
     _check_physics(rho, g, water_depth)
     w, beta = frequencies_and_headings(omega, wave_direction)

@@ -356,9 +356,11 @@ def lid_mesh(hull: AbstractMesh, *, omega_max: float | None = None, z: float | N
     irregular-frequency removal (``FloatingBody(lid_mesh=...)``); it keeps the hull's
     reflection symmetries.
 
-    Height ``z`` by default: 5 % of the draft below the free surface, lowered to
-    :func:`lowest_lid_height` (``omega_max``) when that is higher, never below half the
-    draft and never exactly 0 (FinGreen3D is singular on the free surface). Panels:
+    Height ``z`` by default: 5 % of the draft below the free surface, raised to
+    :func:`lowest_lid_height` (``omega_max``) when that is higher (a deeper lid has its
+    own irregular frequencies below ``omega_max``: the lid at that height, 6.6 m under a
+    47 m x 310 m waterplane for 1.2 rad/s, spoilt heave and pitch at 1.15-1.2 rad/s), and
+    never exactly 0 (FinGreen3D is singular on the free surface). Panels:
     ``panel_size`` or the hull's median panel edge; lid panels lie wholly inside the
     waterplane section, a quarter panel off the hull.
     """
@@ -367,7 +369,7 @@ def lid_mesh(hull: AbstractMesh, *, omega_max: float | None = None, z: float | N
     if z is None:
         z = -0.05 * draft
         if omega_max is not None and 0.0 < omega_max < np.inf:
-            z = max(min(z, lowest_lid_height(hull, omega_max, g)), -0.5 * draft)
+            z = max(z, lowest_lid_height(hull, omega_max, g))
     if not -draft < z <= 0.0:
         raise CaseError(f"lid height z = {z} m must be in (-draft, 0] = ({-draft:.4g}, 0]")
     if panel_size is None:

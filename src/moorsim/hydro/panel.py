@@ -13,12 +13,25 @@ Prony decomposition on randomly jittered points and differs run to run):
   and omega = inf included (radiation only there);
 * finite depth, ``kh >= low_kh`` (default 0.25): ``Delhommeau`` with the Fortran (Nemoh)
   Prony decomposition, deterministic. Its fitted function is accurate to < 0.5 % for
-  kh >= 0.25 but degrades below (errors of 10-100 % of the fitted function at kh 0.1-0.2,
-  complete failures at isolated points such as kh = 0.05 and 0.1);
-* finite depth, ``kh < low_kh``: ``FinGreen3D`` (Liu et al., eigenfunction expansion),
-  deterministic and smooth down to kh -> 0 (checked to kh = 0.01); at kh 0.15-0.25 it
-  agrees with the Prony functions to 1-3 %; it is not used above ``low_kh`` because its
-  error grows with k (it is 5-50 % off deep-water values at kh > 10 in Capytaine 3.0);
+  kh >= 0.25 and degrades below (errors of 10-100 % of the fitted function at kh 0.1-0.2,
+  failures at isolated points such as kh = 0.05 and 0.1);
+* finite depth, ``kh < low_kh`` and keel clearance ``(h - T) / h >= FINGREEN_CLEARANCE``
+  (0.5): ``FinGreen3D`` (Liu et al., eigenfunction expansion), deterministic and smooth
+  down to kh -> 0 (checked to kh = 0.01); at kh 0.15-0.25 it agrees with the Prony
+  functions to 1-3 %; it is not used above ``low_kh`` because its error grows with k (it
+  is 5-50 % off deep-water values at kh > 10 in Capytaine 3.0);
+* finite depth, ``kh < low_kh`` and a smaller keel clearance: the Fortran Prony
+  ``Delhommeau`` again, with a warning below kh 0.1. FinGreen3D's radiation damping
+  breaks the energy (Haskind) identity when the hull comes close to the seabed, and it
+  does not converge with the mesh. Measured on the 310 m tanker (T 18.9 m, 1012 panels
+  with lid, omega 0.08 rad/s), direct heave damping against the Haskind value from the
+  excitation over 36 headings: +3 / +6 / +10 / +17 / +26 % at clearance ratios
+  0.58 / 0.47 / 0.37 / 0.27 / 0.17, against -1 to -3 % with the Prony function; at ratio
+  0.17 (water 1.2 T) and 0.2 rad/s FinGreen3D gave heave +41 %, roll -54 %, pitch +76 %
+  (A33 6.2e8 kg against 9.0e8), the Prony function -3 / +9 / -4 % (2400 panels: the same).
+  The Prony function stays within 1-9 % of Haskind (roll 30 % with the lid at 0.05 rad/s)
+  down to kh 0.03, but its added masses scatter by 5-10 % from one frequency to the next
+  below kh ~0.1 (the fit failures above); FinGreen3D would be 25-60 % off there;
 * finite depth, omega = inf: ``Delhommeau`` with the Prony decomposition of the
   infinite-frequency kernel fitted on fixed points (Capytaine's own fit, without the
   random jitter, which only guards against the kh singularity absent at infinite
@@ -32,9 +45,11 @@ Memory: one frequency at a time; after each the solver's matrix cache and Capyta
 frequency's matrices of a two-plane symmetric mesh alive, ~100 MiB per frequency at
 2000 panels) are cleared, so the peak stays at one frequency's matrices.
 
-Mean drift: Capytaine 3.0 has the far-field (Kochin) mean drift force
-(``capytaine.post_pro.far_field_mean_drift_force``) but it needs the motion RAO, i.e. the
-mass and mooring of the vessel; it is not part of this first-order database.
+Energy check: each radiation solve keeps its panel sources, from which the diagonal
+damping is computed a second time from the radiated energy flux (``far_field_damping``,
+:mod:`moorsim.hydro.energy`); rows where the two disagree, or a damping is negative, are
+flagged in ``damping_check``. Mean drift needs the motion RAO (mass, radii of gyration):
+:mod:`moorsim.hydro.drift`.
 """
 
 from __future__ import annotations
@@ -61,7 +76,7 @@ from capytaine.tools import prony_decomposition
 from capytaine.tools.block_circulant_matrices import NestedBlockCirculantMatrix
 
 from ..errors import CaseError, ConvergenceError
-from . import hulls
+from . import energy, hulls
 from .database import DOFS, empty_database, read_database, write_database
 
 LOG = logging.getLogger(__name__)
@@ -70,7 +85,9 @@ GreenFunctionChoice = Literal["auto", "delhommeau", "fingreen3d"]
 Progress = Callable[[int, int], None]
 
 LOW_KH = 0.25
-CACHE_FORMAT = 1  # bump when the stored results of identical inputs change
+PRONY_NOISY_KH = 0.1  # below it the Fortran Prony fit is unreliable (module docstring)
+FINGREEN_CLEARANCE = 0.5  # FinGreen3D only when (depth - draft) / depth >= this
+CACHE_FORMAT = 4  # bump when the stored results of identical inputs change
 DEFAULT_CACHE_DIR = Path("~/.cache/moorsim/hydro")
 CACHE_ENV = "MOORSIM_HYDRO_CACHE"
 
@@ -169,9 +186,19 @@ class Frequency:
     depth: float  # depth given to Capytaine (inf when solved as deep water)
 
 
+def clearance_ratio(mesh: AbstractMesh, water_depth: float) -> float:
+    """Keel clearance over water depth, ``(h - T) / h``, T the deepest panel vertex
+    [-]; 1 in deep water."""
+    if not np.isfinite(water_depth):
+        return 1.0
+    lowest = float(hulls.merged(mesh).vertices[:, 2].min())
+    return (water_depth + lowest) / water_depth
+
+
 def plan_frequencies(omega: np.ndarray, water_depth: float, g: float,
-                     options: SolverOptions) -> list[Frequency]:
-    """The Green function and depth used for each omega (see the module docstring)."""
+                     options: SolverOptions, clearance: float = 1.0) -> list[Frequency]:
+    """The Green function and depth used for each omega (see the module docstring);
+    ``clearance`` is :func:`clearance_ratio` of the hull."""
     plan = []
     deep = not np.isfinite(water_depth)
     for w in omega:
@@ -201,10 +228,22 @@ def plan_frequencies(omega: np.ndarray, water_depth: float, g: float,
             label = FINGREEN
         elif options.green_function == "delhommeau":
             label = PRONY
+        elif kh < options.low_kh and clearance >= FINGREEN_CLEARANCE:
+            label = FINGREEN
         else:
-            label = FINGREEN if kh < options.low_kh else PRONY
+            label = PRONY
         plan.append(Frequency(float(w), k, kh, label, float(water_depth)))
+    _warn_noisy_prony(plan, clearance)
     return plan
+
+
+def _warn_noisy_prony(plan: Sequence[Frequency], clearance: float) -> None:
+    noisy = [f.omega for f in plan if f.green_function == PRONY and f.kh < PRONY_NOISY_KH]
+    if noisy:
+        LOG.warning("keel clearance %.2f of the depth (< %.2f, FinGreen3D inaccurate): the "
+                    "Prony Green function is used at kh < %.2g too (omega %s rad/s), where "
+                    "its added masses scatter by 5-10 %% (moorsim.hydro.panel)", clearance,
+                    FINGREEN_CLEARANCE, PRONY_NOISY_KH, np.round(noisy, 4).tolist())
 
 
 # --------------------------------------------------------------------------- inputs
@@ -431,16 +470,27 @@ def run_problem(solver: cpt.BEMSolver, problem, freq: Frequency, keep_details: b
                                f"rad/s (kh = {freq.kh:.4g}): {err}") from err
 
 
+def far_field_wanted(solver: cpt.BEMSolver, freq: Frequency) -> bool:
+    """Whether the far-field damping (:mod:`moorsim.hydro.energy`) can be computed:
+    finite omega > 0 and the indirect method (panel sources)."""
+    return 0.0 < freq.omega < np.inf and solver.method == "indirect"
+
+
 def _solve_frequency(solver, prep: Body, freq: Frequency, beta: np.ndarray, rho: float,
                      g: float):
     n = len(DOFS)
     added, damping = np.zeros((n, n)), np.zeros((n, n))
+    far = np.full(n, np.nan)
+    details = far_field_wanted(solver, freq)
     for i, dof in enumerate(DOFS):
         pb = cpt.RadiationProblem(body=prep.body, omega=freq.omega, radiating_dof=dof,
                                   water_depth=freq.depth, rho=rho, g=g)
-        res = run_problem(solver, pb, freq)
+        res = run_problem(solver, pb, freq, keep_details=details)
         added[i] = [res.added_mass[d] for d in DOFS]
         damping[i] = [res.radiation_damping[d] for d in DOFS]
+        if details:
+            far[i] = energy.radiated_damping(energy.kochin(res), freq.omega, freq.wavenumber,
+                                             freq.depth, rho, g)
     fk = np.full((beta.size, n), np.nan + 0j)
     diff = np.full((beta.size, n), np.nan + 0j)
     if 0.0 < freq.omega < np.inf:
@@ -452,7 +502,7 @@ def _solve_frequency(solver, prep: Body, freq: Frequency, beta: np.ndarray, rho:
             force = froude_krylov_force(pb)
             fk[b] = [force[d] for d in DOFS]
             diff[b] = [res.forces[d] for d in DOFS]
-    return added, damping, fk, diff
+    return added, damping, fk, diff, far
 
 
 def run_frequencies(plan: Sequence[Frequency], solvers: Solvers, one: Callable,
@@ -482,7 +532,7 @@ def assemble(plan: Sequence[Frequency], beta: np.ndarray, results: Sequence, pre
              rho: float, g: float, water_depth: float, options: SolverOptions,
              source: str, **attrs) -> xr.Dataset:
     """The database of :mod:`~moorsim.hydro.database` from per-frequency results
-    ``(added, damping, fk, diffraction)``."""
+    ``(added, damping, fk, diffraction, far-field damping)``."""
     omega = np.array([f.omega for f in plan])
     ds = empty_database(omega, beta, rho=rho, g=g, water_depth=water_depth, source=source,
                         reference_point=prep.reference_point)
@@ -494,6 +544,11 @@ def assemble(plan: Sequence[Frequency], beta: np.ndarray, results: Sequence, pre
     ds["Froude_Krylov_force"] = (dims, fk)
     ds["diffraction_force"] = (dims, diff)
     ds["excitation_force"].values[:] = fk + diff
+    ds["far_field_damping"] = (("omega", "radiating_dof"), np.stack([r[4] for r in results]))
+    ds["far_field_damping"].attrs.update(
+        units="kg/s, kg m/s, kg m^2/s",
+        description="diagonal radiation damping from the radiated energy flux (Kochin "
+                    "function, moorsim.hydro.energy); NaN at omega 0 and inf")
     ds["hydrostatic_stiffness"].values[:] = hydrostatic_stiffness(prep, rho, g)
     ds = ds.assign_coords(
         wavenumber=("omega", np.array([f.wavenumber for f in plan])),
@@ -542,8 +597,9 @@ def solve(mesh_or_body, omega, wave_direction=0.0, water_depth: float = np.inf,
     progress : ``progress(done, total)`` after each frequency.
 
     Returns the database of :mod:`moorsim.hydro.database`, omega and headings sorted,
-    with ``Froude_Krylov_force`` and ``diffraction_force``, coordinates ``wavenumber``
-    and ``green_function`` (per omega) and attrs on the run.
+    with ``Froude_Krylov_force`` and ``diffraction_force``, the energy check
+    (``far_field_damping`` and ``damping_check``, :mod:`moorsim.hydro.energy`),
+    coordinates ``wavenumber`` and ``green_function`` (per omega) and attrs on the run.
     """
     _check_physics(rho, g, water_depth)
     w, beta = frequencies_and_headings(omega, wave_direction)
@@ -552,7 +608,7 @@ def solve(mesh_or_body, omega, wave_direction=0.0, water_depth: float = np.inf,
     prep = prepare_body(mesh_or_body, water_depth=water_depth, lid=lid,
                         reference_point=reference_point, center_of_mass=center_of_mass,
                         mass=mass, omega_max=float(finite.max()) if finite.size else None, g=g)
-    plan = plan_frequencies(w, water_depth, g, options)
+    plan = plan_frequencies(w, water_depth, g, options, clearance_ratio(prep.hull, water_depth))
     key = cache_key("open_water", prep, w, beta, water_depth, rho, g, options)
 
     def compute() -> xr.Dataset:
@@ -566,4 +622,4 @@ def solve(mesh_or_body, omega, wave_direction=0.0, water_depth: float = np.inf,
                         source=f"capytaine {cpt.__version__} (moorsim.hydro.panel.solve)",
                         solve_seconds=time.perf_counter() - t0)
 
-    return cached(key, cache, cache_dir, compute)
+    return energy.check_damping(cached(key, cache, cache_dir, compute))

@@ -34,40 +34,33 @@ They agree to round-off (``tests/hydro/test_quay.py``); the wall moving away rec
 open-water radiation coefficients (the image's waves reach the ship attenuated like
 ``1 / sqrt(k 2 d)``). The excitation keeps the reflected wave whatever the distance.
 
-Energy check (``damping_check``). The wave energy radiated by one mode of the ship beside
-the wall is >= 0, so every diagonal damping ``B_ii >= 0``. :func:`solve_quay` flags each
-frequency where some ``B_ii < -DAMPING_TOLERANCE * max_omega |B_ii|`` (boolean variable
-``damping_check`` (omega), False there; a warning names the frequencies and modes): it
-is a numerical failure, not physics, and those rows should not be used as they are.
-Known case, the van Oortmerssen tanker case (``vanoortmerssen-tanker-quay``: parametric
-ship 310 x 47.17 x 18.9 m, 1352 panels + 340 lid, 22.68 m depth, keel clearance 3.78 m,
-gap to the wall 16.5 m; measured with Capytaine 3.0):
+Energy check (``damping_check``, :mod:`moorsim.hydro.energy`). The wave energy radiated
+by one mode of the ship beside the wall is >= 0 and is half that radiated by the
+ship-image pair into open water, so every diagonal damping ``B_ii >= 0`` and ``B_ii``
+equals ``far_field_damping`` (omega, radiating_dof), half the pair's energy flux from its
+Kochin function (measured on a 20 m barge 3 m from the wall: within 0.92-1.04 at 0.8 and
+1.4 rad/s, deep and in 8 m; both formulations agree to round-off). A frequency where a
+``B_ii`` is negative or far from the energy flux is flagged False (a warning names the
+frequencies and modes): a numerical failure, not physics. Known cases, the van
+Oortmerssen tanker (``vanoortmerssen-tanker-quay``: parametric ship 310 x 47.17 x 18.9 m,
+1352 panels + lid, 22.68 m depth, keel clearance 3.78 m, gap to the wall 16.5 m; Capytaine
+3.0):
 
-* low kh (FinGreen3D, omega 0.05-0.15 rad/s, kh 0.076-0.23): sway, roll and yaw
+* low kh with FinGreen3D (omega 0.05-0.15 rad/s, kh 0.076-0.23): sway, roll and yaw
   ``B_ii < 0`` (0.05 rad/s: -2.8e5 kg/s, -1.2e6, -2.1e7 against open water +2.2e6,
-  +2.1e6, +1.2e8). Cause: (1) near-total cancellation -- mirrored, the sway, roll and
-  yaw of ship and image are opposite, a pair ``2 d = 80 m`` apart with ``k 2 d = 0.27``
-  radiates like a quadrupole; the Haskind value of the same solution (``k / (8 pi rho
-  g c_g) * int |X_i|^2`` over the half plane, excitation in incident + reflected wave)
-  is +3.2e4, +6.7e4, +4.8e7, i.e. 1.5 %, 3 % and 40 % of open water, so
-  ``B_ship,ship`` and ``B_ship,image`` cancel to ~1 %; (2) the radiation damping by
-  pressure integration with FinGreen3D is a few % off at this kh even in open water (same
-  ship at kh 0.076 in 40 m and 60 m depth: 2-5 % from Haskind; the wall sway and roll
-  still come out negative there, -4.2e3 against Haskind +4.4e2), and 20-100 % off with
-  the 3.78 m keel clearance (open water, 0.05 rad/s: heave 1.04e8 against Haskind
-  8.1e7, roll 2.1e6 against 4.1e6). Not a bookkeeping error: both formulations agree
-  to round-off; at 0.3 rad/s (Prony) the direct and Haskind dampings agree to 1-3 % in
-  open water and at the wall (image signs and reflected-wave phase checked);
-  FinGreen3D with 200 or 1000 dispersion roots gives the same numbers; the lid changes
-  the 0.05 rad/s values by 2x (heave 2.0e8 with it, 4.1e8 without). The Prony
-  Delhommeau forced at 0.05 rad/s gives positive values close to the Haskind ones, but
-  that Green function is unreliable below kh 0.25 (:mod:`moorsim.hydro.panel`);
+  +2.1e6, +1.2e8). The cause is FinGreen3D near the seabed (it breaks the Haskind and
+  energy-flux identities by 20-100 % at this clearance in open water too, see
+  :mod:`moorsim.hydro.panel`), made visible by the near-cancellation of ship and image
+  (mirrored, their sway, roll and yaw are opposite, a pair ``2 d = 80 m`` apart with ``k 2
+  d = 0.27``: a quadrupole). 'auto' now uses the Prony Delhommeau there, which gives
+  positive values (0.05 rad/s: sway 4.5e4, roll 6.0e4, yaw 7.7e7; the Haskind values of
+  the FinGreen3D solution were 3.2e4, 6.7e4, 4.8e7);
 * high omega (1.2 rad/s, wavelength 43 m = 2.3 T): heave ``B_33 = -7.4e6`` kg/s (open
   water +1.5e6, 0.6 % of its peak 2.4e8 at 0.2-0.3 rad/s): the true heave damping of
   the deep hull in short waves is nearly zero (``exp(-2 k T)`` = 0.004) and the
-  pressure-integration error is larger than it; it shrinks slowly with the mesh
-  (heave at 1.2 rad/s with the wall / in open water: -7.4e6 / +1.5e6 with 1352 panels,
-  5.9 panels per wavelength; -7.0e6 / +2.4e6 with 1560; -5.5e6 / +5.1e4 with 2220).
+  pressure-integration error is larger than it; it depends on the mesh and the lid
+  (heave at 1.2 rad/s with the wall / in open water: -7.4e6 / +1.5e6 with 1352 panels;
+  -7.0e6 / +2.4e6 with 1560; -5.5e6 / +5.1e4 with 2220).
 """
 
 from __future__ import annotations
@@ -84,7 +77,7 @@ from capytaine.bem.airy_waves import froude_krylov_force
 from capytaine.meshes.abstract_meshes import AbstractMesh
 
 from ..errors import CaseError
-from . import hulls, panel
+from . import energy, hulls, panel
 from .database import DOFS
 
 LOG = logging.getLogger(__name__)
@@ -95,7 +88,6 @@ Side = Literal["port", "starboard"]
 IMAGE_SIGN = {"Surge": 1.0, "Sway": -1.0, "Heave": 1.0, "Roll": -1.0, "Pitch": 1.0,
               "Yaw": -1.0}
 REAL = "ship__"  # prefix of the modes that live on the ship's panels only
-DAMPING_TOLERANCE = 1e-5  # negative B_ii allowed, relative to the mode's largest |B_ii|
 
 
 def wall_position(wall_distance: float, side: Side = "port") -> float:
@@ -183,12 +175,17 @@ def _solve_symmetric(solver, body: cpt.FloatingBody, freq: panel.Frequency, beta
                      wall_y: float, rho: float, g: float):
     n = len(DOFS)
     added, damping = np.zeros((n, n)), np.zeros((n, n))
+    far = np.full(n, np.nan)
+    details = panel.far_field_wanted(solver, freq)
     for j, dof in enumerate(DOFS):
         pb = cpt.RadiationProblem(body=body, omega=freq.omega, radiating_dof=dof,
                                   water_depth=freq.depth, rho=rho, g=g)
-        res = panel.run_problem(solver, pb, freq)
+        res = panel.run_problem(solver, pb, freq, keep_details=details)
         added[j] = [res.added_mass[REAL + d] for d in DOFS]
         damping[j] = [res.radiation_damping[REAL + d] for d in DOFS]
+        if details:  # the pair radiates twice the ship's energy (moorsim.hydro.energy)
+            far[j] = 0.5 * energy.radiated_damping(energy.kochin(res), freq.omega,
+                                                   freq.wavenumber, freq.depth, rho, g)
     fk = np.full((beta.size, n), np.nan + 0j)
     diff = np.full((beta.size, n), np.nan + 0j)
     if 0.0 < freq.omega < np.inf:
@@ -210,7 +207,7 @@ def _solve_symmetric(solver, body: cpt.FloatingBody, freq: panel.Frequency, beta
                 fk_m, diff_m = forces[float(-heading)]
                 fk_b, diff_b = fk_b + fk_m, diff_b + diff_m
             fk[b], diff[b] = back * fk_b, back * diff_b
-    return added, damping, fk, diff
+    return added, damping, fk, diff, far
 
 
 def _headings_needed(beta: np.ndarray) -> list[float]:
@@ -241,13 +238,21 @@ def _solve_multibody(solver, body: cpt.Multibody, freq: panel.Frequency, beta: n
                      wall_y: float, rho: float, g: float):
     n = len(DOFS)
     added, damping = np.zeros((n, n)), np.zeros((n, n))
+    far = np.full(n, np.nan)
+    details = panel.far_field_wanted(solver, freq)
     for j, dof in enumerate(DOFS):
+        h = 0.0
         for who, sign in (("ship__", 1.0), ("image__", IMAGE_SIGN[dof])):
             pb = cpt.RadiationProblem(body=body, omega=freq.omega, radiating_dof=who + dof,
                                       water_depth=freq.depth, rho=rho, g=g)
-            res = panel.run_problem(solver, pb, freq)
+            res = panel.run_problem(solver, pb, freq, keep_details=details)
             added[j] += sign * np.array([res.added_mass["ship__" + d] for d in DOFS])
             damping[j] += sign * np.array([res.radiation_damping["ship__" + d] for d in DOFS])
+            if details:  # far field of the mirrored pair = sum of the two problems'
+                h = h + sign * energy.kochin(res)
+        if details:
+            far[j] = 0.5 * energy.radiated_damping(h, freq.omega, freq.wavenumber,
+                                                   freq.depth, rho, g)
     fk = np.full((beta.size, n), np.nan + 0j)
     diff = np.full((beta.size, n), np.nan + 0j)
     if 0.0 < freq.omega < np.inf:
@@ -268,7 +273,7 @@ def _solve_multibody(solver, body: cpt.Multibody, freq: panel.Frequency, beta: n
                 fk_m, diff_m = forces[float(-heading)]
                 fk_b, diff_b = fk_b + phase * fk_m, diff_b + phase * diff_m
             fk[b], diff[b] = fk_b, diff_b
-    return added, damping, fk, diff
+    return added, damping, fk, diff, far
 
 
 # --------------------------------------------------------------------------- entry point
@@ -287,8 +292,9 @@ def solve_quay(mesh_or_body, omega, wave_direction=0.0, wall_distance: float = 5
     its centreline at ``wall_distance`` [m] on ``side``, by the image method (module
     docstring). Arguments and output as :func:`moorsim.hydro.panel.solve`; attrs add
     ``wall_distance``, ``wall_y``, ``side`` and ``formulation``; the variable
-    ``damping_check`` (omega) is False where a diagonal damping is negative (energy
-    check, :func:`check_damping`; a warning is logged). The hydrostatic stiffness is the
+    ``damping_check`` (omega) is False where a diagonal damping is negative or far from
+    ``far_field_damping`` (:func:`moorsim.hydro.energy.check_damping`; a warning is
+    logged). The hydrostatic stiffness is the
     open-water one (the wall does not change it)."""
     if formulation not in ("symmetric", "multibody"):
         raise CaseError(f"formulation must be 'symmetric' or 'multibody', got {formulation!r}")
@@ -303,7 +309,8 @@ def solve_quay(mesh_or_body, omega, wave_direction=0.0, wall_distance: float = 5
                               mass=mass, omega_max=float(finite.max()) if finite.size else None,
                               g=g)
     gap = _check_clearance(prep, wall_y)
-    plan = panel.plan_frequencies(w, water_depth, g, options)
+    plan = panel.plan_frequencies(w, water_depth, g, options,
+                                  panel.clearance_ratio(prep.hull, water_depth))
     key = panel.cache_key("quay", prep, w, beta, water_depth, rho, g, options,
                           wall_y=float(wall_y).hex(), formulation=formulation)
 
@@ -329,32 +336,4 @@ def solve_quay(mesh_or_body, omega, wave_direction=0.0, wall_distance: float = 5
             solve_seconds=time.perf_counter() - t0, wall_distance=float(wall_distance),
             wall_y=wall_y, wall_gap=gap, side=side, formulation=formulation)
 
-    return check_damping(panel.cached(key, cache, cache_dir, compute))
-
-
-# --------------------------------------------------------------------------- energy check
-
-
-def check_damping(ds: xr.Dataset, tolerance: float = DAMPING_TOLERANCE) -> xr.Dataset:
-    """``ds`` with the boolean variable ``damping_check`` (omega): False where a diagonal
-    radiation damping ``B_ii`` is below ``-tolerance`` times the largest ``|B_ii|`` of that
-    mode over the grid (a negative radiated energy: numerical failure, see the module
-    docstring); a warning names the frequencies and modes."""
-    b = np.einsum("wii->wi", np.asarray(ds["radiation_damping"].values, dtype=float))
-    with np.errstate(invalid="ignore"):
-        scale = np.nanmax(np.abs(b), axis=0)
-        bad = b < -tolerance * scale[None, :]
-    ok = ~bad.any(axis=1)
-    failed = [
-        f"{w:.4g} rad/s: " + ", ".join(f"{DOFS[i]} {b[n, i]:.3g} ({b[n, i] / scale[i]:.2g} of "
-                                       f"max)" for i in np.flatnonzero(bad[n]))
-        for n, w in enumerate(ds.omega.values) if not ok[n]]
-    ds["damping_check"] = ("omega", ok)
-    ds["damping_check"].attrs.update(
-        description="True where every diagonal radiation damping B_ii >= -tolerance x "
-                    "max_omega |B_ii| (energy radiated by a single mode >= 0)",
-        tolerance=float(tolerance), failed="; ".join(failed))
-    if failed:
-        LOG.warning("negative diagonal radiation damping (numerical failure of the image "
-                    "solution, see moorsim.hydro.quay) at %s", "; ".join(failed))
-    return ds
+    return energy.check_damping(panel.cached(key, cache, cache_dir, compute))

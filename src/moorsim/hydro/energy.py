@@ -1,0 +1,129 @@
+"""Energy checks of the radiation damping: the far-field (Kochin) damping and the sign.
+
+The wave energy a body radiates in mode ``j`` leaves through a cylinder at infinity, so
+the diagonal damping is also ``B_jj = c int_0^2pi |H_j(theta)|^2 d theta``, ``H_j``
+Capytaine's Kochin function of the radiation problem (per unit motion) and
+
+    c = (4 pi rho m / omega) * m / ((m^2 - nu^2) h + nu)        (finite depth h)
+    c = 4 pi rho m / omega                                      (deep water)
+
+with ``m`` the wavenumber and ``nu = omega^2 / g`` (derived from the far field of the
+finite-depth source; the second factor tends to 1 as ``m h`` grows). The far-field value
+is >= 0 by construction and does not depend on integrating the pressure on the hull, so
+it catches Green-function and mesh failures: it reproduces the pressure-integrated
+damping to 0.2-4 % on a box barge in deep water and at kh 0.88 and 2.33
+(``tests/hydro/test_drift.py``), and showed FinGreen3D's failure near the seabed
+(:mod:`moorsim.hydro.panel`).
+
+Beside a quay wall (:mod:`moorsim.hydro.quay`) the ship and its image radiate together
+into open water; their waves on the wall side are the ship's reflected waves, so the
+energy the ship radiates into the half plane is half that of the pair: ``B_jj = c / 2 int
+|H_pair,j|^2``.
+
+:func:`check_damping` adds the boolean ``damping_check`` (omega): False where some
+``B_jj < -tolerance max_omega |B_jj|`` (negative radiated energy) or where the pressure
+and far-field dampings differ by more than ``far_field_tolerance`` times the mode's
+largest damping (or ``0.05 omega |A_jj|`` if larger).
+Those rows are numerical failures; :func:`moorsim.hydro.pipeline.derive` leaves them out
+of the retardation functions.
+"""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+import xarray as xr
+from capytaine.post_pro import compute_kochin
+
+from .database import DOFS
+
+LOG = logging.getLogger(__name__)
+
+THETA = np.linspace(0.0, 2 * np.pi, 361)  # Kochin directions for the energy flux [rad]
+DAMPING_TOLERANCE = 1e-5  # negative B_jj allowed, relative to the mode's largest |B_jj|
+FAR_FIELD_TOLERANCE = 0.1  # |B - B_far| allowed, relative to _far_field_scale
+DYNAMIC_FLOOR = 0.05  # omega |A_jj| times this is a floor of that scale
+
+
+def far_field_coefficient(omega: float, wavenumber: float, depth: float, rho: float,
+                          g: float) -> float:
+    """``c`` of the module docstring [kg s^-1 per unit Kochin function squared]."""
+    m = wavenumber
+    c = 4.0 * np.pi * rho * m / omega
+    if np.isfinite(depth) and m * depth < 20.0:  # Capytaine's Kochin is deep beyond
+        nu = omega**2 / g
+        c *= m / ((m * m - nu * nu) * depth + nu)
+    return float(c)
+
+
+def kochin_scale(wavenumber: float, depth: float) -> float:
+    """``1 / tanh(m h)``: the factor on Capytaine 3.0's finite-depth Kochin functions that
+    makes its far-field mean drift formula conserve energy (:mod:`moorsim.hydro.drift`);
+    1 in deep water."""
+    kh = wavenumber * depth
+    return 1.0 if not np.isfinite(kh) else float(1.0 / np.tanh(kh))
+
+
+def kochin(result) -> np.ndarray:
+    """Capytaine's Kochin function of a solved problem on :data:`THETA`."""
+    return np.asarray(compute_kochin(result, THETA))
+
+
+def radiated_damping(h: np.ndarray, omega: float, wavenumber: float, depth: float,
+                     rho: float, g: float) -> float:
+    """``c int |h|^2 d theta`` for a Kochin function ``h`` on :data:`THETA` [kg/s...]."""
+    flux = np.trapezoid(np.abs(h) ** 2, THETA)
+    return far_field_coefficient(omega, wavenumber, depth, rho, g) * float(flux)
+
+
+def _far_field_scale(ds: xr.Dataset, b: np.ndarray, far: np.ndarray) -> np.ndarray:
+    """(omega, dof): the larger of the mode's largest pressure or far-field damping and
+    ``DYNAMIC_FLOOR omega |A_jj(omega)|`` (a damping far below the inertia term is
+    dynamically irrelevant, and the two estimates of a nearly cancelling mode, e.g. yaw
+    of a ship and its image beside a wall, differ by more than it)."""
+    peak = np.fmax(np.nanmax(np.abs(b), axis=0), np.nanmax(np.where(np.isfinite(far), far,
+                                                                    0.0), axis=0))
+    a = np.abs(np.einsum("wii->wi", np.asarray(ds["added_mass"].values, dtype=float)))
+    w = np.asarray(ds.omega.values, dtype=float)[:, None]
+    inertia = np.where(np.isfinite(w), DYNAMIC_FLOOR * w * a, 0.0)
+    return np.fmax(peak[None, :], np.nan_to_num(inertia))
+
+
+def check_damping(ds: xr.Dataset, tolerance: float = DAMPING_TOLERANCE,
+                  far_field_tolerance: float = FAR_FIELD_TOLERANCE) -> xr.Dataset:
+    """``ds`` with the boolean variable ``damping_check`` (omega) of the module
+    docstring; a warning names the failed frequencies and modes."""
+    b = np.einsum("wii->wi", np.asarray(ds["radiation_damping"].values, dtype=float))
+    far = (np.asarray(ds["far_field_damping"].values, dtype=float)
+           if "far_field_damping" in ds else np.full_like(b, np.nan))
+    with np.errstate(invalid="ignore"):
+        scale = np.nanmax(np.abs(b), axis=0)
+        negative = b < -tolerance * scale[None, :]
+        off = np.abs(b - far) > far_field_tolerance * _far_field_scale(ds, b, far)
+    off &= np.isfinite(far)
+    bad = negative | off
+    ok = ~bad.any(axis=1)
+    failed = []
+    for n, w in enumerate(ds.omega.values):
+        if ok[n]:
+            continue
+        parts = []
+        for i in np.flatnonzero(bad[n]):
+            text = f"{DOFS[i]} {b[n, i]:.3g} ({b[n, i] / scale[i]:.2g} of max)"
+            if np.isfinite(far[n, i]):
+                text += f", far field {far[n, i]:.3g}"
+            parts.append(text)
+        failed.append(f"{w:.4g} rad/s: " + ", ".join(parts))
+    ds["damping_check"] = ("omega", ok)
+    ds["damping_check"].attrs.update(
+        description="True where every diagonal radiation damping B_ii >= -tolerance x "
+                    "max_omega |B_ii| and |B_ii - far_field_damping_ii| <= "
+                    "far_field_tolerance x max_omega far_field_damping_ii",
+        tolerance=float(tolerance), far_field_tolerance=float(far_field_tolerance),
+        failed="; ".join(failed))
+    if failed:
+        LOG.warning("radiation damping fails the energy check (negative, or far from the "
+                    "radiated energy flux: numerical failure, see moorsim.hydro.energy) "
+                    "at %s", "; ".join(failed))
+    return ds
