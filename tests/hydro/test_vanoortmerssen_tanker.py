@@ -88,3 +88,52 @@ def test_damping_passes_the_energy_check(tanker):
     assert np.all(np.abs(ratio.values - 1.0) < 0.06)
     assert tanker.damping_check.values.all()
     assert tanker.attrs["retardation_frequencies_dropped"] == 0
+
+
+QUAY_GRID = [0.05, 0.1, 0.2, 0.3, 1.2]  # 1.2: the same mesh as the bundled cases
+
+
+@pytest.fixture(scope="module")
+def at_quay(tmp_path_factory):
+    """The bundled quay case on a short grid, beam waves only."""
+    values = "[" + ", ".join(map(str, QUAY_GRID)) + "]"
+    overrides = [f"frequencies.values_radps={values}", "frequencies.omega_min_radps=null",
+                 "frequencies.omega_max_radps=null", "frequencies.count=null",
+                 "headings_deg=[90.0]"]
+    return run_case("vanoortmerssen-tanker-quay", overrides, tmp_path_factory.mktemp("q"))[0]
+
+
+def _diag(ds, name):
+    return np.einsum("wii->wi", ds[name].values)
+
+
+def test_quay_damping_passes_the_energy_check(at_quay):
+    # every B_ii >= 0 and within the energy check; with FinGreen3D below kh 0.25 (before it
+    # was dropped at this keel clearance) sway, roll and yaw were negative at 0.05-0.15
+    # rad/s. Measured far / pressure at 0.1-0.3 rad/s: 0.98-1.02 for surge, sway, heave,
+    # pitch, yaw; roll 1.26 at 0.1 rad/s (5.5e-3 of its max), 0.99 above
+    assert at_quay.damping_check.values.all()
+    b, far = _diag(at_quay, "radiation_damping")[:-1], at_quay.far_field_damping.values[:-1]
+    assert np.all(b[:4] >= 0.0)
+    ratio = far[1:4] / b[1:4]  # 0.1-0.3 rad/s; sway and roll at 0.05 are ~1e-4 of their max
+    print("quay: far / pressure damping at 0.1-0.3 rad/s", np.round(ratio, 3).tolist())
+    np.testing.assert_allclose(ratio[:, [0, 1, 2, 4]], 1.0, atol=0.05)
+
+
+def test_quay_changes_the_low_frequency_coefficients(tanker, at_quay):
+    # measured at 0.05 / 0.1 rad/s against open water: sway added mass x1.38 / x1.47, heave
+    # damping x1.97 / x1.95 (ship and image heave in phase), sway damping x0.015 / x0.06
+    # (mirrored, they sway towards and away from each other: a quadrupole); at 0.3 rad/s,
+    # past the gap resonance near 0.25 rad/s, the sway added mass is negative
+    open_water = tanker.sel(omega=[0.05, 0.1])
+    wall = at_quay.sel(omega=[0.05, 0.1])
+    a22 = [_diag(ds, "added_mass")[:, 1] for ds in (open_water, wall)]
+    b33 = [_diag(ds, "radiation_damping")[:, 2] for ds in (open_water, wall)]
+    b22 = [_diag(ds, "radiation_damping")[:, 1] for ds in (open_water, wall)]
+    print("quay / open water: A22", a22[1] / a22[0], "B33", b33[1] / b33[0], "B22",
+          b22[1] / b22[0])
+    assert np.all(a22[1] > 1.2 * a22[0])
+    assert np.all(b33[1] > 1.5 * b33[0])
+    assert np.all(b22[1] < 0.2 * b22[0])
+    assert float(at_quay.added_mass.sel(omega=0.3, influenced_dof="Sway",
+                                        radiating_dof="Sway")) < 0.0

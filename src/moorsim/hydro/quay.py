@@ -41,26 +41,31 @@ equals ``far_field_damping`` (omega, radiating_dof), half the pair's energy flux
 Kochin function (measured on a 20 m barge 3 m from the wall: within 0.92-1.04 at 0.8 and
 1.4 rad/s, deep and in 8 m; both formulations agree to round-off). A frequency where a
 ``B_ii`` is negative or far from the energy flux is flagged False (a warning names the
-frequencies and modes): a numerical failure, not physics. Known cases, the van
-Oortmerssen tanker (``vanoortmerssen-tanker-quay``: parametric ship 310 x 47.17 x 18.9 m,
-1352 panels + lid, 22.68 m depth, keel clearance 3.78 m, gap to the wall 16.5 m; Capytaine
-3.0):
+frequencies and modes): a numerical failure, not physics. The van Oortmerssen tanker
+(``vanoortmerssen-tanker-quay``: parametric ship 310 x 47.17 x 18.9 m, 1560 panels + lid,
+22.68 m depth, keel clearance 3.78 m, gap to the wall 16.5 m, 0.02-1.2 rad/s; Capytaine
+3.0) passes at every frequency: far-field / pressure damping from 0.1 to 1.2 rad/s
+1.00-1.07 for surge, sway and yaw, 0.96-1.26 for roll (1.26 at 0.1 rad/s, where roll
+damping is 1e-3 of its peak), 0.98-1.09 for heave and pitch up to 0.9 rad/s, rising to
+2.4 and 1.6 at 1.2 rad/s where their damping is 0.2 and 0.7 % of its peak; below 0.1
+rad/s sway and roll damping are ~1e-5 of their peaks and the two estimates differ by up
+to 29x (the floor of the check). Two failures met on the way, both caught by this check:
 
-* low kh with FinGreen3D (omega 0.05-0.15 rad/s, kh 0.076-0.23): sway, roll and yaw
-  ``B_ii < 0`` (0.05 rad/s: -2.8e5 kg/s, -1.2e6, -2.1e7 against open water +2.2e6,
-  +2.1e6, +1.2e8). The cause is FinGreen3D near the seabed (it breaks the Haskind and
-  energy-flux identities by 20-100 % at this clearance in open water too, see
-  :mod:`moorsim.hydro.panel`), made visible by the near-cancellation of ship and image
-  (mirrored, their sway, roll and yaw are opposite, a pair ``2 d = 80 m`` apart with ``k 2
-  d = 0.27``: a quadrupole). 'auto' now uses the Prony Delhommeau there, which gives
-  positive values (0.05 rad/s: sway 4.5e4, roll 6.0e4, yaw 7.7e7; the Haskind values of
-  the FinGreen3D solution were 3.2e4, 6.7e4, 4.8e7);
-* high omega (1.2 rad/s, wavelength 43 m = 2.3 T): heave ``B_33 = -7.4e6`` kg/s (open
-  water +1.5e6, 0.6 % of its peak 2.4e8 at 0.2-0.3 rad/s): the true heave damping of
-  the deep hull in short waves is nearly zero (``exp(-2 k T)`` = 0.004) and the
-  pressure-integration error is larger than it; it depends on the mesh and the lid
-  (heave at 1.2 rad/s with the wall / in open water: -7.4e6 / +1.5e6 with 1352 panels;
-  -7.0e6 / +2.4e6 with 1560; -5.5e6 / +5.1e4 with 2220).
+* FinGreen3D at low kh (0.05-0.15 rad/s): sway, roll and yaw ``B_ii < 0`` (0.05 rad/s:
+  -2.8e5 kg/s, -1.2e6, -2.1e7 against open water +2.2e6, +2.1e6, +1.2e8). FinGreen3D
+  breaks the energy identities near the seabed (:mod:`moorsim.hydro.panel`), and the
+  near-cancellation of ship and image makes it visible: mirrored, their sway, roll and
+  yaw are opposite, a pair ``2 d = 80 m`` apart with ``k 2 d = 0.27``, a quadrupole. The
+  Prony Delhommeau, which 'auto' now uses at this clearance, gives positive values
+  (0.06 rad/s: sway 8.5e4, roll 9.5e4, yaw 1.2e8);
+* a lid 6.6 m deep (below the height where its own irregular frequencies reach the
+  range, :func:`moorsim.hydro.hulls.lid_mesh`): heave ``B_33 = -7.4e6`` at 1.2 rad/s.
+
+Gap resonance: between ship and wall the potential flow has sharp, undamped resonances
+(the second longitudinal sloshing mode of the gap, ``k L = 2 pi``, near 0.25-0.27 rad/s
+here): sway damping peaks at 9.6e8 kg/s (open water 1.2e8), heave damping at 1.5e9, and
+the sway added mass is negative from 0.26 to 0.82 rad/s. Real gaps damp these by flow
+separation, which potential flow does not have.
 """
 
 from __future__ import annotations

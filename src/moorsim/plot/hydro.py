@@ -39,6 +39,10 @@ def _panel(ax, ds: xr.Dataset, name: str, dof: str, k: int) -> None:
             ax.axhline(float(_diagonal(ds.added_mass_inf, dof)), color="0.5", ls="--",
                        lw=0.8, label="A_inf")
             ax.legend(fontsize=6)
+        if name == "radiation_damping" and "far_field_damping" in ds:
+            ax.plot(ds.omega.values[fin], ds.far_field_damping.sel(radiating_dof=dof).values[fin],
+                    "--", color="0.4", lw=0.8, label="energy flux")
+            ax.legend(fontsize=6)
         x = "omega [rad/s]"
     ax.set_title(f"{dof} [{UNITS[name][k >= 3]}]", fontsize=8)
     ax.set_xlabel(x, fontsize=7)
