@@ -566,8 +566,12 @@ def hydro(source: Annotated[str, typer.Argument(
     for png in plot_dataset(ds, path):
         out.print(f"wrote {png}")
     d = np.diagonal
+    energy = ""
+    if "damping_check" in ds:
+        passed = ds.damping_check.values.astype(bool)
+        energy = f"energy check {int(passed.sum())}/{passed.size} frequencies pass; "
     out.print(f"{name}: {ds.sizes['omega']} frequencies, {ds.sizes['wave_direction']} "
-              f"headings; A rebuilt from (A_inf, K) within "
+              f"headings; {energy}A rebuilt from (A_inf, K) within "
               f"{100 * float(np.nanmax(d(ds.consistency_added_mass.values))):.2f} %, B within "
               f"{100 * float(np.nanmax(d(ds.consistency_damping.values))):.2f} %; state-space "
               f"orders {d(ds.ss_order.values).tolist()}; wrote {path}")
