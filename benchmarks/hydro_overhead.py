@@ -1,7 +1,9 @@
 """moorsim's panel-method pipeline against a bare Capytaine solve of the same problem, in
 the same run: the same mesh, frequencies, headings and Green function (deep water:
 Capytaine's default Delhommeau; finite depth: Delhommeau with the Fortran Prony fit,
-which moorsim's "auto" picks for kh >= 0.25). Then the cached rerun.
+which moorsim's "auto" picks for kh >= 0.25). moorsim's time includes its energy check (the
+far-field damping from the kept panel sources). Best of three interleaved runs each; then
+the cached rerun.
 
 Target (issue 4): moorsim's overhead at most 10 %.
 
@@ -43,6 +45,9 @@ def ours(mesh, omega, beta, depth: float, cache_dir, cache: bool) -> tuple[float
     return time.perf_counter() - t0, ds
 
 
+REPEATS = 3
+
+
 def main(n: int) -> int:
     omega = np.linspace(0.3, 1.5, n)
     beta = np.radians([180.0, 135.0, 90.0])
@@ -50,10 +55,14 @@ def main(n: int) -> int:
     print(f"box barge 40 x 10 x 4 m, {mesh.nb_faces} panels, {n} frequencies, 3 headings")
     for depth in (np.inf, 30.0):
         bare(mesh, omega[:1], beta[:1], depth)  # warm tabulations and imports
-        t_bare, ref = bare(mesh, omega, beta, depth)
-        with tempfile.TemporaryDirectory() as tmp:
-            t_ours, ds = ours(mesh, omega, beta, depth, tmp, cache=True)
-            t_cached, _ = ours(mesh, omega, beta, depth, tmp, cache=True)
+        bare_runs, our_runs = [], []
+        for _ in range(REPEATS):  # interleaved, best of each: the machine's noise is ~10 %
+            bare_runs.append(bare(mesh, omega, beta, depth))
+            with tempfile.TemporaryDirectory() as tmp:
+                our_runs.append(ours(mesh, omega, beta, depth, tmp, cache=True))
+                t_cached, _ = ours(mesh, omega, beta, depth, tmp, cache=True)
+        t_bare, ref = min(bare_runs, key=lambda r: r[0])
+        t_ours, ds = min(our_runs, key=lambda r: r[0])
         a_ref = ref.added_mass.sel(radiating_dof="Heave", influenced_dof="Heave").values
         a = ds.added_mass.sel(radiating_dof="Heave", influenced_dof="Heave").values
         label = "deep water" if np.isinf(depth) else f"{depth:g} m"

@@ -34,7 +34,6 @@ import logging
 
 import numpy as np
 import xarray as xr
-from capytaine.post_pro import compute_kochin
 
 from .database import DOFS
 
@@ -65,16 +64,38 @@ def kochin_scale(wavenumber: float, depth: float) -> float:
     return 1.0 if not np.isfinite(kh) else float(1.0 / np.tanh(kh))
 
 
-def kochin(result) -> np.ndarray:
-    """Capytaine's Kochin function of a solved problem on :data:`THETA`."""
-    return np.asarray(compute_kochin(result, THETA))
+class FarField:
+    """The map from panel source strengths to the Kochin function on :data:`THETA` for
+    one body and frequency (Capytaine's definition: ``H(theta) = 1/(4 pi) sum_f
+    sigma_f S_f Z(z_f) exp(-i k (x_f cos theta + y_f sin theta))``, ``S_f`` the panel
+    area, ``Z`` the depth factor ``cosh k (z + h) / cosh k h``, ``exp(k z)`` from kh 20),
+    built once so that the six radiation problems cost a matrix product each."""
+
+    def __init__(self, body, omega: float, wavenumber: float, depth: float, rho: float,
+                 g: float):
+        mesh = body.mesh_including_lid
+        centres, areas = mesh.faces_centers, mesh.faces_areas
+        k = wavenumber
+        if np.isfinite(depth) and k * depth < 20.0:
+            z = np.cosh(k * (centres[:, 2] + depth)) / np.cosh(k * depth)
+        else:
+            z = np.exp(k * centres[:, 2])
+        phase = centres[:, :2] @ np.stack([np.cos(THETA), np.sin(THETA)])  # (faces, theta)
+        self.matrix = (np.exp(-1j * k * phase.T) * (z * areas)[None, :]) / (4.0 * np.pi)
+        self.coefficient = far_field_coefficient(omega, wavenumber, depth, rho, g)
+
+    def kochin(self, sources: np.ndarray) -> np.ndarray:
+        """The Kochin function (theta) of panel sources (faces, incl. lid)."""
+        return self.matrix @ np.asarray(sources)
+
+    def damping(self, sources: np.ndarray) -> float:
+        """``c int |H|^2 d theta`` [kg/s, kg m/s, kg m^2/s] of panel sources."""
+        return radiated_damping(self.kochin(sources), self.coefficient)
 
 
-def radiated_damping(h: np.ndarray, omega: float, wavenumber: float, depth: float,
-                     rho: float, g: float) -> float:
-    """``c int |h|^2 d theta`` for a Kochin function ``h`` on :data:`THETA` [kg/s...]."""
-    flux = np.trapezoid(np.abs(h) ** 2, THETA)
-    return far_field_coefficient(omega, wavenumber, depth, rho, g) * float(flux)
+def radiated_damping(h: np.ndarray, coefficient: float) -> float:
+    """``coefficient * int |h|^2 d theta`` for a Kochin function ``h`` on :data:`THETA`."""
+    return coefficient * float(np.trapezoid(np.abs(h) ** 2, THETA))
 
 
 def _far_field_scale(ds: xr.Dataset, b: np.ndarray, far: np.ndarray) -> np.ndarray:

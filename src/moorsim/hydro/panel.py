@@ -482,15 +482,16 @@ def _solve_frequency(solver, prep: Body, freq: Frequency, beta: np.ndarray, rho:
     added, damping = np.zeros((n, n)), np.zeros((n, n))
     far = np.full(n, np.nan)
     details = far_field_wanted(solver, freq)
+    field = energy.FarField(prep.body, freq.omega, freq.wavenumber, freq.depth, rho,
+                            g) if details else None
     for i, dof in enumerate(DOFS):
         pb = cpt.RadiationProblem(body=prep.body, omega=freq.omega, radiating_dof=dof,
                                   water_depth=freq.depth, rho=rho, g=g)
         res = run_problem(solver, pb, freq, keep_details=details)
         added[i] = [res.added_mass[d] for d in DOFS]
         damping[i] = [res.radiation_damping[d] for d in DOFS]
-        if details:
-            far[i] = energy.radiated_damping(energy.kochin(res), freq.omega, freq.wavenumber,
-                                             freq.depth, rho, g)
+        if field is not None:
+            far[i] = field.damping(res.sources)
     fk = np.full((beta.size, n), np.nan + 0j)
     diff = np.full((beta.size, n), np.nan + 0j)
     if 0.0 < freq.omega < np.inf:

@@ -182,15 +182,16 @@ def _solve_symmetric(solver, body: cpt.FloatingBody, freq: panel.Frequency, beta
     added, damping = np.zeros((n, n)), np.zeros((n, n))
     far = np.full(n, np.nan)
     details = panel.far_field_wanted(solver, freq)
+    field = energy.FarField(body, freq.omega, freq.wavenumber, freq.depth, rho,
+                            g) if details else None
     for j, dof in enumerate(DOFS):
         pb = cpt.RadiationProblem(body=body, omega=freq.omega, radiating_dof=dof,
                                   water_depth=freq.depth, rho=rho, g=g)
         res = panel.run_problem(solver, pb, freq, keep_details=details)
         added[j] = [res.added_mass[REAL + d] for d in DOFS]
         damping[j] = [res.radiation_damping[REAL + d] for d in DOFS]
-        if details:  # the pair radiates twice the ship's energy (moorsim.hydro.energy)
-            far[j] = 0.5 * energy.radiated_damping(energy.kochin(res), freq.omega,
-                                                   freq.wavenumber, freq.depth, rho, g)
+        if field is not None:  # the pair radiates twice the ship's energy (energy.py)
+            far[j] = 0.5 * field.damping(res.sources)
     fk = np.full((beta.size, n), np.nan + 0j)
     diff = np.full((beta.size, n), np.nan + 0j)
     if 0.0 < freq.omega < np.inf:
@@ -245,19 +246,20 @@ def _solve_multibody(solver, body: cpt.Multibody, freq: panel.Frequency, beta: n
     added, damping = np.zeros((n, n)), np.zeros((n, n))
     far = np.full(n, np.nan)
     details = panel.far_field_wanted(solver, freq)
+    field = energy.FarField(body, freq.omega, freq.wavenumber, freq.depth, rho,
+                            g) if details else None
     for j, dof in enumerate(DOFS):
-        h = 0.0
+        sources = 0.0
         for who, sign in (("ship__", 1.0), ("image__", IMAGE_SIGN[dof])):
             pb = cpt.RadiationProblem(body=body, omega=freq.omega, radiating_dof=who + dof,
                                       water_depth=freq.depth, rho=rho, g=g)
             res = panel.run_problem(solver, pb, freq, keep_details=details)
             added[j] += sign * np.array([res.added_mass["ship__" + d] for d in DOFS])
             damping[j] += sign * np.array([res.radiation_damping["ship__" + d] for d in DOFS])
-            if details:  # far field of the mirrored pair = sum of the two problems'
-                h = h + sign * energy.kochin(res)
-        if details:
-            far[j] = 0.5 * energy.radiated_damping(h, freq.omega, freq.wavenumber,
-                                                   freq.depth, rho, g)
+            if field is not None:  # the mirrored pair: the two problems' sources summed
+                sources = sources + sign * np.asarray(res.sources)
+        if field is not None:
+            far[j] = 0.5 * field.damping(sources)
     fk = np.full((beta.size, n), np.nan + 0j)
     diff = np.full((beta.size, n), np.nan + 0j)
     if 0.0 < freq.omega < np.inf:
