@@ -40,8 +40,8 @@ def test_consistency_meets_van_oortmerssens_two_percent_above_kh_015(quay):
     # 14.8 / 0.7 / 4.9 / 1.7 %, B 0.6 / 0.8 / 0.9 / 1.1 / 0.3 / 0.3 %; the A misses are at
     # 0.02 rad/s (kh 0.03), where the Prony Green function's added masses scatter
     # (moorsim.hydro.panel). From 0.1 rad/s up: A within 1.5 %. With K cut at 120 s the
-    # B figure was 5.9 % (the gap resonances ring for minutes), with the uniform 0.02 rad/s
-    # grid (no refinement through 0.2-0.4 rad/s) 9.4 %.
+    # B figure was 5.9 % (the gap resonances ring for minutes); the uniform 0.02 rad/s grid
+    # (no refinement through 0.2-0.4 rad/s) gave 9.4 % with K to 120 s, 3.8 % to 300 s.
     d = np.diagonal
     assert np.all(d(quay.consistency_damping.values) < 0.015)
     assert np.all(d(quay.consistency_added_mass.values) < 0.16)
