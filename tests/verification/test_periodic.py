@@ -45,3 +45,18 @@ def test_spm6_limit_cycle_by_shooting_matches_the_long_simulation():
     assert orbit.amplitude(1) == pytest.approx(ds.attrs["limit_cycle_amplitude_y"], rel=1e-3)
     assert orbit.stable  # the paper: all trajectories converge to this cycle
     assert np.min(np.abs(orbit.multipliers - 1.0)) < 1e-6
+
+
+def test_shoot_refuses_a_nan_derivative_instead_of_hanging():
+    from moorsim.errors import ConvergenceError
+
+    def rhs(t, y):
+        return np.array([np.nan, y[0]])
+
+    def jac(y):
+        return np.zeros((2, 2))
+
+    with pytest.raises(ConvergenceError, match="f\\(y0\\) finite"):
+        shoot(rhs, jac, np.array([1.0, 0.0]), 6.0, section=1)
+    with pytest.raises(ConvergenceError, match="period -1 must be > 0"):
+        shoot(lambda t, y: -y, jac, np.array([1.0, 0.0]), -1.0, section=1)

@@ -37,8 +37,16 @@ class PeriodicOrbit:
 
 
 def flow_with_monodromy(rhs, jac, y0, period, rtol=1e-10, atol=None, n_out: int = 0):
-    """phi_T(y0), the monodromy matrix and (optionally) n_out samples of the orbit."""
+    """phi_T(y0), the monodromy matrix and (optionally) n_out samples of the orbit.
+    ConvergenceError for a period <= 0 or a non-finite f(y0) (scipy's DOP853 loops
+    forever on a NaN first derivative)."""
     n = y0.size
+    f0 = np.asarray(rhs(0.0, y0), float)
+    if not (period > 0.0 and np.all(np.isfinite(f0)) and np.all(np.isfinite(y0))):
+        raise ConvergenceError(f"orbit integration refused: period {period:.6g} must be > 0 "
+                               f"and y0, f(y0) finite (finite: "
+                               f"{bool(np.all(np.isfinite(y0)))}, "
+                               f"{bool(np.all(np.isfinite(f0)))})")
 
     def aug(t, z):
         y = z[:n]
