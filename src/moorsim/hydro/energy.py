@@ -90,21 +90,17 @@ class FarField:
 
     def damping(self, sources: np.ndarray) -> float:
         """``c int |H|^2 d theta`` [kg/s, kg m/s, kg m^2/s] of panel sources."""
-        return radiated_damping(self.kochin(sources), self.coefficient)
+        flux = np.trapezoid(np.abs(self.kochin(sources)) ** 2, THETA)
+        return self.coefficient * float(flux)
 
 
-def radiated_damping(h: np.ndarray, coefficient: float) -> float:
-    """``coefficient * int |h|^2 d theta`` for a Kochin function ``h`` on :data:`THETA`."""
-    return coefficient * float(np.trapezoid(np.abs(h) ** 2, THETA))
-
-
-def _far_field_scale(ds: xr.Dataset, b: np.ndarray, far: np.ndarray) -> np.ndarray:
-    """(omega, dof): the larger of the mode's largest pressure or far-field damping and
+def _far_field_scale(ds: xr.Dataset, peak_b: np.ndarray, far: np.ndarray) -> np.ndarray:
+    """(omega, dof): the larger of the mode's largest pressure (``peak_b``) or far-field
+    damping and
     ``DYNAMIC_FLOOR omega |A_jj(omega)|`` (a damping far below the inertia term is
     dynamically irrelevant, and the two estimates of a nearly cancelling mode, e.g. yaw
     of a ship and its image beside a wall, differ by more than it)."""
-    peak = np.fmax(np.nanmax(np.abs(b), axis=0), np.nanmax(np.where(np.isfinite(far), far,
-                                                                    0.0), axis=0))
+    peak = np.fmax(peak_b, np.nanmax(np.where(np.isfinite(far), far, 0.0), axis=0))
     a = np.abs(np.einsum("wii->wi", np.asarray(ds["added_mass"].values, dtype=float)))
     w = np.asarray(ds.omega.values, dtype=float)[:, None]
     inertia = np.where(np.isfinite(w), DYNAMIC_FLOOR * w * a, 0.0)
@@ -121,7 +117,7 @@ def check_damping(ds: xr.Dataset, tolerance: float = DAMPING_TOLERANCE,
     with np.errstate(invalid="ignore"):
         scale = np.nanmax(np.abs(b), axis=0)
         negative = b < -tolerance * scale[None, :]
-        off = np.abs(b - far) > far_field_tolerance * _far_field_scale(ds, b, far)
+        off = np.abs(b - far) > far_field_tolerance * _far_field_scale(ds, scale, far)
     off &= np.isfinite(far)
     bad = negative | off
     ok = ~bad.any(axis=1)

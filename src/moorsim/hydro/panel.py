@@ -470,10 +470,14 @@ def run_problem(solver: cpt.BEMSolver, problem, freq: Frequency, keep_details: b
                                f"rad/s (kh = {freq.kh:.4g}): {err}") from err
 
 
-def far_field_wanted(solver: cpt.BEMSolver, freq: Frequency) -> bool:
-    """Whether the far-field damping (:mod:`moorsim.hydro.energy`) can be computed:
-    finite omega > 0 and the indirect method (panel sources)."""
-    return 0.0 < freq.omega < np.inf and solver.method == "indirect"
+def far_field(solver: cpt.BEMSolver, body, freq: Frequency, rho: float,
+              g: float) -> energy.FarField | None:
+    """The source-to-Kochin map for the energy check (:mod:`moorsim.hydro.energy`), or
+    None where it cannot be computed: omega 0 or inf, or the direct method (no panel
+    sources). Radiation solves keep their sources when it is not None."""
+    if not (0.0 < freq.omega < np.inf and solver.method == "indirect"):
+        return None
+    return energy.FarField(body, freq.omega, freq.wavenumber, freq.depth, rho, g)
 
 
 def _solve_frequency(solver, prep: Body, freq: Frequency, beta: np.ndarray, rho: float,
@@ -481,13 +485,11 @@ def _solve_frequency(solver, prep: Body, freq: Frequency, beta: np.ndarray, rho:
     n = len(DOFS)
     added, damping = np.zeros((n, n)), np.zeros((n, n))
     far = np.full(n, np.nan)
-    details = far_field_wanted(solver, freq)
-    field = energy.FarField(prep.body, freq.omega, freq.wavenumber, freq.depth, rho,
-                            g) if details else None
+    field = far_field(solver, prep.body, freq, rho, g)
     for i, dof in enumerate(DOFS):
         pb = cpt.RadiationProblem(body=prep.body, omega=freq.omega, radiating_dof=dof,
                                   water_depth=freq.depth, rho=rho, g=g)
-        res = run_problem(solver, pb, freq, keep_details=details)
+        res = run_problem(solver, pb, freq, keep_details=field is not None)
         added[i] = [res.added_mass[d] for d in DOFS]
         damping[i] = [res.radiation_damping[d] for d in DOFS]
         if field is not None:

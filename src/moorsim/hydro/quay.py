@@ -181,13 +181,11 @@ def _solve_symmetric(solver, body: cpt.FloatingBody, freq: panel.Frequency, beta
     n = len(DOFS)
     added, damping = np.zeros((n, n)), np.zeros((n, n))
     far = np.full(n, np.nan)
-    details = panel.far_field_wanted(solver, freq)
-    field = energy.FarField(body, freq.omega, freq.wavenumber, freq.depth, rho,
-                            g) if details else None
+    field = panel.far_field(solver, body, freq, rho, g)
     for j, dof in enumerate(DOFS):
         pb = cpt.RadiationProblem(body=body, omega=freq.omega, radiating_dof=dof,
                                   water_depth=freq.depth, rho=rho, g=g)
-        res = panel.run_problem(solver, pb, freq, keep_details=details)
+        res = panel.run_problem(solver, pb, freq, keep_details=field is not None)
         added[j] = [res.added_mass[REAL + d] for d in DOFS]
         damping[j] = [res.radiation_damping[REAL + d] for d in DOFS]
         if field is not None:  # the pair radiates twice the ship's energy (energy.py)
@@ -245,15 +243,13 @@ def _solve_multibody(solver, body: cpt.Multibody, freq: panel.Frequency, beta: n
     n = len(DOFS)
     added, damping = np.zeros((n, n)), np.zeros((n, n))
     far = np.full(n, np.nan)
-    details = panel.far_field_wanted(solver, freq)
-    field = energy.FarField(body, freq.omega, freq.wavenumber, freq.depth, rho,
-                            g) if details else None
+    field = panel.far_field(solver, body, freq, rho, g)
     for j, dof in enumerate(DOFS):
         sources = 0.0
         for who, sign in (("ship__", 1.0), ("image__", IMAGE_SIGN[dof])):
             pb = cpt.RadiationProblem(body=body, omega=freq.omega, radiating_dof=who + dof,
                                       water_depth=freq.depth, rho=rho, g=g)
-            res = panel.run_problem(solver, pb, freq, keep_details=details)
+            res = panel.run_problem(solver, pb, freq, keep_details=field is not None)
             added[j] += sign * np.array([res.added_mass["ship__" + d] for d in DOFS])
             damping[j] += sign * np.array([res.radiation_damping["ship__" + d] for d in DOFS])
             if field is not None:  # the mirrored pair: the two problems' sources summed
