@@ -96,8 +96,7 @@ class FarField:
 
 def _far_field_scale(ds: xr.Dataset, peak_b: np.ndarray, far: np.ndarray) -> np.ndarray:
     """(omega, dof): the larger of the mode's largest pressure (``peak_b``) or far-field
-    damping and
-    ``DYNAMIC_FLOOR omega |A_jj(omega)|`` (a damping far below the inertia term is
+    damping and ``DYNAMIC_FLOOR omega |A_jj(omega)|`` (a damping far below the inertia term is
     dynamically irrelevant, and the two estimates of a nearly cancelling mode, e.g. yaw
     of a ship and its image beside a wall, differ by more than it)."""
     peak = np.fmax(peak_b, np.nanmax(np.where(np.isfinite(far), far, 0.0), axis=0))
