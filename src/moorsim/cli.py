@@ -13,12 +13,12 @@ import numpy as np
 import typer
 from rich.console import Console
 from rich.markup import escape
-from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
 from . import api
 from .errors import MoorsimError
-from .io import casefile
+from .io import casefile, registry
 from .io.results import read_dataset, write_dataset
 from .results.records import equilibrium_records
 
@@ -34,8 +34,24 @@ SetOpt = Annotated[list[str] | None, typer.Option(
     "--set", help="override a case field: dotted.key=value (repeatable)")]
 
 
-def _fmt(x: float, digits: int = 4) -> str:
-    return f"{x:.{digits}f}"
+@contextmanager
+def _progress(label: str, counted: bool = False):
+    """The one progress display (stderr, transient): a bar of counts or of fractions, or
+    a spinner; yields ``update(done, total=None)``."""
+    columns = ([TextColumn("{task.description}"), BarColumn(),
+                TextColumn("{task.completed}/{task.total}" if counted
+                           else "{task.percentage:>5.1f}%"), TimeElapsedColumn()])
+    with Progress(*columns, console=err, transient=True) as bar:
+        task = bar.add_task(label, total=None if counted else 1.0)
+
+        def update(done: float, total: float | None = None) -> None:
+            bar.update(task, completed=done, **({"total": total} if total else {}))
+        yield update
+
+
+def _with_progress(job, label: str):
+    with _progress(f"simulating {label}") as update:
+        return job(update)
 
 
 @app.command()
@@ -52,7 +68,7 @@ def cases(show: Annotated[str | None, typer.Option(help="print this case as YAML
         table = Table(title="case-file fields (SI; _deg, _kn only where the key says)")
         for col in ("key", "type", "meaning [unit]"):
             table.add_column(escape(col))
-        for row in casefile.field_docs(_schema_of(kind)):
+        for row in casefile.field_docs(registry.schema_of(kind)):
             table.add_row(*(escape(cell) for cell in row))
         out.print(table)
         return
@@ -64,38 +80,23 @@ def cases(show: Annotated[str | None, typer.Option(help="print this case as YAML
     out.print(table)
 
 
-def _schema_of(kind: str):
-    """The case-file schema of a case kind."""
-    if kind == "spm":
-        return None
-    if kind == "mooring":
-        from .io.mooring_schema import MooringCaseSpec
-
-        return MooringCaseSpec
-    if kind == "turret":
-        from .io.turret_schema import TurretCaseSpec
-
-        return TurretCaseSpec
-    if kind == "hydro":
-        from .io.hydro_schema import HydroCaseSpec
-
-        return HydroCaseSpec
-    raise MoorsimError(f"--kind {kind!r} is not a case kind; allowed: spm, mooring, turret, "
-                       "hydro")
+def _columns(ds) -> list[str]:
+    """Table columns of an equilibria dataset: positions and the main outputs."""
+    wanted = ["x", "y", "psi", "theta", "tension", "line_length_L", "tension_nd",
+              "utilisation"]
+    return [c for c in wanted if c in ds]
 
 
 def _equilibria_table(ds, title: str, with_stability: bool) -> Table:
     table = Table(title=title)
-    for col in ("#", "x/L", "y/L", "psi [rad]", "l/L", "T'", "T [kN]", "line [deg]"):
+    cols = _columns(ds)
+    for col in ("#", "", *(f"{c} [{ds[c].attrs.get('units', '')}]" for c in cols)):
         table.add_column(escape(col), justify="right")
     if with_stability:
-        table.add_column("type")
-        table.add_column("unstable", justify="right")
-        table.add_column("eigenvalues (Uc/L)")
+        for col in ("type", "unstable", "eigenvalues (nondimensional)"):
+            table.add_column(col, justify="right" if col == "unstable" else "left")
     for rec in equilibrium_records(ds):
-        row = [str(rec["index"]), _fmt(rec["x_L"]), _fmt(rec["y_L"]), _fmt(rec["psi_rad"]),
-               _fmt(rec["line_length_L"]), f"{rec['tension_nd']:.5f}",
-               f"{rec['tension_N'] / 1e3:.1f}", f"{np.degrees(rec['line_angle_rad']):.2f}"]
+        row = [str(rec["index"]), rec["label"], *(f"{rec[c]:.6g}" for c in cols)]
         if with_stability:
             lam = ", ".join(f"{a:.4f}{b:+.4f}i" if b else f"{a:.4f}"
                             for a, b in rec["eigenvalues_nd"] if b >= 0)
@@ -104,87 +105,27 @@ def _equilibria_table(ds, title: str, with_stability: bool) -> Table:
     return table
 
 
-@app.command()
-def equilibria(case: CaseArg, set_: SetOpt = None,
-               format: Annotated[str, typer.Option(help="table or json")] = "table",
-               output: Annotated[Path | None, typer.Option("-o", "--output",
-                                                           help="write NetCDF")] = None) -> None:
-    """Every equilibrium of the case, found without guesses."""
-    from .analysis.equilibria import equilibria as run
-
-    loaded = api.load(case, set_)
-    ds = run(loaded.system, case_hash=loaded.case_hash)
-    _emit(ds, loaded.case.name, format, output, with_stability=False)
-
-
-@app.command()
-def stability(case: CaseArg, set_: SetOpt = None,
-              format: Annotated[str, typer.Option(help="table or json")] = "table",
-              output: Annotated[Path | None, typer.Option("-o", "--output",
-                                                          help="write NetCDF")] = None) -> None:
-    """Equilibria with eigenvalues, natural periods, damping and classification (turret
-    cases: A, B and B' with the region I-V of the point)."""
-    from .analysis.stability import stability as run
-
-    if casefile.case_kind(case) == "turret":
-        _turret_stability(case, set_, format, output)
-        return
-    loaded = api.load(case, set_)
-    ds = run(loaded.system, case_hash=loaded.case_hash)
-    _emit(ds, loaded.case.name, format, output, with_stability=True)
-
-
-def _turret_stability(case: str, set_, format: str, output: Path | None) -> None:
-    from .analysis.turret_stability import turret_stability
-
-    if format not in ("table", "json"):
-        raise MoorsimError(f"--format {format!r} is not allowed; use table or json")
-    loaded = api.load_turret(case, set_)
-    ds = turret_stability(loaded.system, loaded.case_hash)
-    if output is not None:
-        write_dataset(ds, output)
-    if format == "json":
-        doc = {"case": loaded.case.name, "region": ds.attrs["region"], "equilibria": [
-            {"name": str(n), "state": ds.state.values[i].tolist(),
-             "unstable_count": int(ds.unstable_count.values[i]),
-             "eigenvalues": [[float(a), float(b)] for a, b in zip(
-                 ds.eigenvalue_real.values[i], ds.eigenvalue_imag.values[i], strict=True)]}
-            for i, n in enumerate(ds.equilibrium.values)]}
-        sys.stdout.write(json.dumps(doc, indent=2) + "\n")
-        return
-    table = Table(title=f"{loaded.case.name}: equilibria (region {ds.attrs['region']})")
-    for col in ("", "x [m]", "y [m]", "psi [deg]", "unstable", "least stable [1/s]",
-                "period [s]"):
-        table.add_column(escape(col), justify="right")
-    for i, name in enumerate(ds.equilibrium.values):
-        x = ds.state.values[i]
-        re, im = ds.eigenvalue_real.values[i, 0], ds.eigenvalue_imag.values[i, 0]
-        table.add_row(str(name), f"{x[0]:.2f}", f"{x[1]:.2f}", f"{np.degrees(x[2]):.3f}",
-                      str(int(ds.unstable_count.values[i])), f"{re:.3e}{im:+.3e}i",
-                      f"{ds.damped_period.values[i, 0]:.1f}")
-    out.print(table)
-
-
 def _emit(ds, name: str, format: str, output: Path | None, with_stability: bool) -> None:
     if format not in ("table", "json"):
         raise MoorsimError(f"--format {format!r} is not allowed; use table or json")
     if output is not None:
         write_dataset(ds, output)
     if format == "json":
-        doc = {"case": name, "length_m": ds.attrs["length_m"],
-               "current_speed_mps": ds.attrs["current_speed_mps"],
-               "time_scale_s": ds.attrs["time_scale_s"],
+        doc = {"case": name, **{k: ds.attrs[k] for k in ("length_m", "time_scale_s",
+                                                         "current_speed_mps", "region")
+                                if k in ds.attrs},
                "equilibria": equilibrium_records(ds)}
         sys.stdout.write(json.dumps(doc, indent=2) + "\n")
         return
-    out.print(_equilibria_table(ds, f"{name}: equilibria", with_stability))
+    region = f" (region {ds.attrs['region']})" if ds.attrs.get("region") else ""
+    out.print(_equilibria_table(ds, f"{name}: equilibria{region}", with_stability))
     if with_stability:
         out.print(_modes_table(ds))
 
 
 def _modes_table(ds) -> Table:
     table = Table(title="modes: eigenvalue, damped period, damping ratio, dominant DOF")
-    for col in ("#", "mode", "lambda L/Uc", "lambda [1/s]", "period [s]", "zeta", "DOF"):
+    for col in ("#", "mode", "lambda (nd)", "lambda [1/s]", "period [s]", "zeta", "DOF"):
         table.add_column(escape(col), justify="right")
     for rec in equilibrium_records(ds):
         for j, ((a, b), (c, d)) in enumerate(zip(rec["eigenvalues_nd"],
@@ -199,36 +140,72 @@ def _modes_table(ds) -> Table:
 
 
 @app.command()
+def equilibria(case: CaseArg, set_: SetOpt = None,
+               format: Annotated[str, typer.Option(help="table or json")] = "table",
+               output: Annotated[Path | None, typer.Option("-o", "--output",
+                                                           help="write NetCDF")] = None) -> None:
+    """Every equilibrium of the case (the SPM: all of them, found without guesses)."""
+    from .analysis.equilibria import equilibria as run
+
+    loaded = api.load(case, set_)
+    ds = run(loaded.system, case_hash=loaded.case_hash)
+    _emit(ds, loaded.system.name, format, output, with_stability=False)
+
+
+@app.command()
+def stability(case: CaseArg, set_: SetOpt = None,
+              format: Annotated[str, typer.Option(help="table or json")] = "table",
+              output: Annotated[Path | None, typer.Option("-o", "--output",
+                                                          help="write NetCDF")] = None) -> None:
+    """Equilibria with eigenvalues, natural periods, damping and classification (and the
+    region I-V of a turret in current)."""
+    from .analysis.stability import stability as run
+
+    loaded = api.load(case, set_)
+    ds = run(loaded.system, case_hash=loaded.case_hash)
+    _emit(ds, loaded.system.name, format, output, with_stability=True)
+
+
+def _with_drag(system, drag: bool):
+    if not drag:
+        return system
+    if not hasattr(system, "with_line_drag"):
+        raise MoorsimError("--drag applies to cases with catenary lines")
+    return system.with_line_drag()
+
+
+@app.command()
 def simulate(case: CaseArg, set_: SetOpt = None,
              t_end: Annotated[float | None, typer.Option(help="end time [s]")] = None,
              t_end_nd: Annotated[float | None, typer.Option(
-                 help="end time in units of L/Uc")] = None,
+                 help="end time in units of the time scale (L/Uc with a current)")] = None,
              initial: Annotated[str | None, typer.Option(
                  help="initial condition, e.g. 'x_m=-88.5,y_m=0,psi_deg=5' or "
-                      "'from_equilibrium=1,dpsi_deg=3'")] = None,
+                      "'from_equilibrium=1,dpsi_deg=3' or 'dx_m=5'")] = None,
              output: Annotated[Path | None, typer.Option("-o", "--output",
                                                          help="write NetCDF")] = None,
              plot: Annotated[bool, typer.Option(help="also write PNG plots")] = False,
-             drag: Annotated[bool, typer.Option(help="mooring cases: quasi-static line "
-                                                     "drag on")] = False) -> None:
-    """Time simulation with error control, events and a verdict on the long-run behaviour
-    (a mooring case: free motions from an offset equilibrium, line drag with --drag)."""
+             drag: Annotated[bool, typer.Option(help="quasi-static line drag on (cases "
+                                                     "with catenary lines)")] = False,
+             method: Annotated[str | None, typer.Option(
+                 help="integrator: DOP853, Radau, LSODA or RK45 (default: the "
+                      "system's)")] = None) -> None:
+    """Time simulation with error control, events and a verdict on the long-run
+    behaviour, from an equilibrium (offset by --initial) or an absolute state."""
     from .analysis.simulate import simulate as run
 
-    if api.is_moordyn(case) or casefile.case_kind(case) == "mooring":
-        _simulate_mooring(case, set_, t_end, initial, output, drag)
-        return
     loaded = api.load(case, set_)
+    system = _with_drag(loaded.system, drag)
     init = api.parse_initial(initial) if initial else None
     if t_end_nd is not None:
-        t_end = t_end_nd * loaded.system.length_m / loaded.case.current.speed_mps
-    path = output or api.default_output(loaded.case.name, "simulation")
+        t_end = t_end_nd * system.time_scale()
+    path = output or api.default_output(system.name, "simulation")
     ckpt = path.with_name(path.name + ".checkpoint.npz")
-    ds = _with_progress(lambda cb: run(loaded.system, t_end_s=t_end, initial=init,
-                                       progress=cb, checkpoint=ckpt,
-                                       case_hash=loaded.case_hash), loaded.case.name)
+    ds = _with_progress(lambda cb: run(system, t_end_s=t_end, initial=init, progress=cb,
+                                       checkpoint=ckpt, case_hash=loaded.case_hash,
+                                       method=method), system.name)
     write_dataset(ds, path)
-    out.print(f"[bold]{loaded.case.name}[/]: {ds.attrs['verdict_message']}")
+    out.print(f"[bold]{system.name}[/]: {ds.attrs['verdict_message']}")
     out.print(f"wrote {path}")
     if plot:
         from .plot import plot_dataset
@@ -237,54 +214,29 @@ def simulate(case: CaseArg, set_: SetOpt = None,
             out.print(f"wrote {png}")
 
 
-def _simulate_mooring(case, set_, t_end, initial, output, drag) -> None:
-    from .analysis.moored import simulate_mooring
-
-    mooring, digest = api.load_mooring(case, set_)
-    offsets = {}
-    for item in filter(None, (s.strip() for s in (initial or "").split(","))):
-        key, _, value = item.partition("=")
-        if key not in ("dx_m", "dy_m", "dpsi_deg"):
-            raise MoorsimError(f"--initial {item!r}: a mooring case takes dx_m, dy_m, dpsi_deg "
-                               "(offsets from the static equilibrium)")
-        offsets[key] = float(value)
-    ds = simulate_mooring(mooring, t_end or 1800.0, offsets, drag, digest)
-    path = output or api.default_output(mooring.name, "simulation")
-    write_dataset(ds, path)
-    out.print(f"[bold]{mooring.name}[/]: simulated {float(ds.time[-1]):.0f} s "
-              f"(drag {'on' if drag else 'off'}); wrote {path}")
-
-
-@contextmanager
-def _spinner(label: str):
-    """A transient spinner with elapsed time on stderr while a job runs."""
-    with Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
-                  console=err, transient=True) as bar:
-        bar.add_task(label, total=None)
-        yield
-
-
-def _with_progress(job, label: str):
-    with Progress(TextColumn("{task.description}"), BarColumn(),
-                  TextColumn("{task.percentage:>5.1f}%"), TimeElapsedColumn(),
-                  console=err, transient=True) as bar:
-        task = bar.add_task(f"simulating {label}", total=1.0)
-        return job(lambda frac: bar.update(task, completed=frac))
+def _mooring(case: str, set_: list[str] | None):
+    """A loaded case with catenary lines (its model has a ``mooring``)."""
+    loaded = api.load(case, set_)
+    if getattr(loaded.case, "mooring", None) is None:
+        raise MoorsimError(f"case {case!r} has no catenary lines; this command needs a "
+                           "mooring or turret case (or a MoorDyn file)")
+    return loaded
 
 
 def _statics(case: str, set_: list[str] | None):
     from .analysis.statics import statics as run
 
-    mooring, digest = api.load_mooring(case, set_)
-    return run(mooring.system, mooring.load, mooring.name, digest), mooring
+    loaded = _mooring(case, set_)
+    c = loaded.case
+    return run(c.mooring, c.steady_load, c.name, loaded.case_hash), loaded
 
 
 @app.command()
 def lines(case: CaseArg, set_: SetOpt = None) -> None:
     """Each line at the static equilibrium: fairlead tension, angle, touchdown length and
     utilisation against its breaking strength."""
-    ds, mooring = _statics(case, set_)
-    table = Table(title=f"{mooring.name}: lines at equilibrium")
+    ds, loaded = _statics(case, set_)
+    table = Table(title=f"{loaded.case.name}: lines at equilibrium")
     for col in ("line", "T fairlead [kN]", "H [kN]", "V [kN]", "angle [deg]",
                 "on seabed [m]", "T anchor [kN]", "MBL [kN]", "utilisation"):
         table.add_column(escape(col), justify="right" if col != "line" else "left")
@@ -301,31 +253,27 @@ def lines(case: CaseArg, set_: SetOpt = None) -> None:
     out.print(table)
 
 
-def _statics6(case: str, set_: list[str] | None) -> None:
-    from .lines.statics6 import solve_statics6
-
-    mooring, _ = api.load_mooring(case, set_)
-    hs = mooring.spec.hydrostatics if mooring.spec is not None else None
-    if hs is None:
-        raise MoorsimError(f"case {case!r}: 6-DOF statics needs a 'hydrostatics' block "
-                           "(c33_Npm, c44_Nmprad, c55_Nmprad)")
-    c = np.zeros((6, 6))
-    c[2, 2], c[3, 3], c[4, 4] = hs.c33_Npm, hs.c44_Nmprad, hs.c55_Nmprad
-    c[2, 4] = c[4, 2] = hs.c35_Nprad
-    fx, fy, mz = mooring.load
-    res = solve_statics6(mooring.system, c, np.array([fx, fy, 0.0, 0.0, 0.0, mz]))
-    out.print(f"[bold]{mooring.name}[/]: 6-DOF equilibrium ({res.iterations} Newton steps)")
-    for n, v, unit in zip(("x", "y", "z", "roll", "pitch", "yaw"), res.q,
-                          ("m", "m", "m", "deg", "deg", "deg"), strict=True):
-        out.print(f"  {n:6s} = {np.degrees(v) if unit == 'deg' else v:14.6f} {unit}")
-    table = Table(title="stiffness K = -dF/dq (mooring and hydrostatics)")
-    names = ("x", "y", "z", "roll", "pitch", "yaw")
+def _stiffness_table(title: str, names, k) -> Table:
+    table = Table(title=title)
     table.add_column("")
     for n in names:
         table.add_column(n, justify="right")
     for i, n in enumerate(names):
-        table.add_row(n, *(f"{v:.3e}" for v in res.stiffness[i]))
-    out.print(table)
+        table.add_row(n, *(f"{float(v):.4e}" for v in k[i]))
+    return table
+
+
+def _statics6(case: str, set_: list[str] | None) -> None:
+    from .analysis.statics import statics6
+
+    loaded = _mooring(case, set_)
+    res = statics6(loaded.case)
+    out.print(f"[bold]{loaded.case.name}[/]: 6-DOF equilibrium ({res.iterations} Newton steps)")
+    names = ("x", "y", "z", "roll", "pitch", "yaw")
+    for n, v, unit in zip(names, res.q, ("m", "m", "m", "deg", "deg", "deg"), strict=True):
+        out.print(f"  {n:6s} = {np.degrees(v) if unit == 'deg' else v:14.6f} {unit}")
+    out.print(_stiffness_table("stiffness K = -dF/dq (mooring and hydrostatics)", names,
+                               res.stiffness))
 
 
 @app.command()
@@ -340,22 +288,16 @@ def statics(case: CaseArg, set_: SetOpt = None,
     if dof == 6:
         _statics6(case, set_)
         return
-    ds, mooring = _statics(case, set_)
-    q = ds.position.values
+    ds, loaded = _statics(case, set_)
+    load = loaded.case.steady_load
     names = [str(d) for d in ds.dof.values]
-    out.print(f"[bold]{mooring.name}[/]: equilibrium under load "
-              f"({mooring.load[0]:.4g} N, {mooring.load[1]:.4g} N, {mooring.load[2]:.4g} N m)")
-    units = {"x": "m", "y": "m", "psi": "deg", "theta": "deg"}
-    for n, v in zip(names, q, strict=True):
-        val = np.degrees(v) if units[n] == "deg" else v
-        out.print(f"  {n:6s} = {val:14.6f} {units[n]}")
-    table = Table(title="stiffness K = -d(Fx, Fy, Mz[, Mt])/d(x, y, psi[, theta])")
-    table.add_column("")
-    for n in names:
-        table.add_column(n, justify="right")
-    for i, n in enumerate(names):
-        table.add_row(n, *(f"{float(v):.4e}" for v in ds.stiffness.values[i]))
-    out.print(table)
+    out.print(f"[bold]{loaded.case.name}[/]: equilibrium under load "
+              f"({load[0]:.4g} N, {load[1]:.4g} N, {load[2]:.4g} N m)")
+    for n, v in zip(names, ds.position.values, strict=True):
+        deg = n in ("psi", "theta")
+        out.print(f"  {n:6s} = {np.degrees(v) if deg else v:14.6f} {'deg' if deg else 'm'}")
+    out.print(_stiffness_table("stiffness K = -d(Fx, Fy, Mz[, Mt])/d(x, y, psi[, theta])",
+                               names, ds.stiffness.values))
     if output is not None:
         write_dataset(ds, output)
         out.print(f"wrote {output}")
@@ -368,9 +310,31 @@ def export(case: CaseArg, output: Annotated[Path, typer.Option(
     """Write a mooring case (or a MoorDyn file read back) as a MoorDyn v2 input file."""
     from .io.moordyn import write_moordyn
 
-    mooring, _ = api.load_mooring(case, set_)
-    write_moordyn(mooring.system, output, title=mooring.name)
+    loaded = _mooring(case, set_)
+    write_moordyn(loaded.case.mooring, output, title=loaded.case.name)
     out.print(f"wrote {output}")
+
+
+def parse_range(spec: str) -> tuple[str, np.ndarray]:
+    """``dotted.key=start:stop:n`` to the key and its values."""
+    key, _, rng = spec.partition("=")
+    parts = rng.split(":")
+    try:
+        start, stop, n = float(parts[0]), float(parts[1]), int(parts[2])
+    except (IndexError, ValueError):
+        raise MoorsimError(f"--param {spec!r}: expected dotted.key=start:stop:n") from None
+    if n < 1 or len(parts) != 3 or not key:
+        raise MoorsimError(f"--param {spec!r}: expected dotted.key=start:stop:n with n >= 1")
+    return key.strip(), np.linspace(start, stop, n)
+
+
+def _param_range(param: str) -> tuple[str, float, float]:
+    try:
+        name, lo_text, hi_text = param.rsplit(":", 2)
+        return name, float(lo_text), float(hi_text)
+    except ValueError:
+        raise MoorsimError(f"--param {param!r}: expected name:start:stop, e.g. "
+                           "working_length:40:80") from None
 
 
 @app.command(name="continue")
@@ -390,19 +354,14 @@ def continue_(case: CaseArg,
     working_length or current_speed, or any numeric case field such as depth_m or
     turret.x_L): folds, branch points (with the branches leaving them) and Hopf points,
     stability along the branches, and the bifurcation diagram (NetCDF and PNG)."""
-    from .analysis.spm_continuation import case_continuation
+    from .analysis.branches import continuation
     from .plot import plot_dataset
 
-    try:
-        name, lo_text, hi_text = param.rsplit(":", 2)
-        lo, hi = float(lo_text), float(hi_text)
-    except ValueError:
-        raise MoorsimError(f"--param {param!r}: expected name:start:stop, e.g. "
-                           "working_length:40:80") from None
-    with _spinner(f"continuing {case} in {name}"):
-        ds = case_continuation(case, name, (lo, hi), set_, step)
-    case_name = str(ds.attrs["case"])
-    table = Table(title=f"{case_name}: bifurcations in {name}")
+    name, lo, hi = _param_range(param)
+    loaded = api.load(case, set_)
+    with _progress(f"continuing {case} in {name}"):
+        ds = continuation(loaded.system, name, (lo, hi), step, case_hash=loaded.case_hash)
+    table = Table(title=f"{loaded.system.name}: bifurcations in {name}")
     for col in ("kind", name, "psi [rad]", "branch"):
         table.add_column(col)
     for k, mu, psi, b in zip(ds.special_kind.values, ds.special_mu.values,
@@ -411,22 +370,22 @@ def continue_(case: CaseArg,
     out.print(table)
     for b, why in enumerate(ds.branch_stopped.values):
         out.print(f"branch {b}: {why}")
-    path = output or api.default_output(case_name, f"continuation_{name}")
+    path = output or api.default_output(loaded.system.name, f"continuation_{name}")
     write_dataset(ds, path)
     for png in plot_dataset(ds, path):
         out.print(f"wrote {png}")
     out.print(f"wrote {path}")
     if cycles:
-        _cycles(case, name, (lo, hi), ds, set_, max_orbits, path)
+        _cycles(loaded, name, (lo, hi), ds, max_orbits, path)
 
 
-def _cycles(case, name, mu_range, ds, set_, max_orbits, path: Path) -> None:
+def _cycles(loaded, name, mu_range, ds, max_orbits, path: Path) -> None:
     """Limit-cycle branches from the Hopf points of a continuation, written and plotted."""
-    from .analysis.spm_continuation import case_cycles
+    from .analysis.branches import cycles
     from .plot import plot_dataset
 
-    with _spinner(f"continuing limit cycles in {name}"):
-        branches = case_cycles(case, name, mu_range, ds, set_, max_orbits)
+    with _progress(f"continuing limit cycles in {name}"):
+        branches = cycles(loaded.system, name, mu_range, ds, max_orbits, loaded.case_hash)
     if not branches:
         out.print("no Hopf point: no limit cycles to continue")
     for k, cyc in enumerate(branches):
@@ -450,10 +409,10 @@ def chart(case: CaseArg,
               help="trace the bifurcation loci (exact boundaries) by continuation")] = True,
           output: Annotated[Path | None, typer.Option("-o", "--output",
                                                       help="write NetCDF")] = None) -> None:
-    """A two-parameter chart: a grid classification (turret cases: regions I-V; SPM
-    cases: numbers of equilibria and of stable ones) with the fold, pitchfork and Hopf
+    """A two-parameter chart: a grid classification (numbers of equilibria and of stable
+    ones, and the regions I-V of a turret in current) with the fold, pitchfork and Hopf
     loci traced through it by two-parameter continuation."""
-    from .analysis.sweep import parse_range
+    from .analysis.chart import chart_grid
     from .plot import plot_dataset
 
     if len(param) != 2:
@@ -462,37 +421,23 @@ def chart(case: CaseArg,
     (ka, va), (kb, vb) = (parse_range(p) for p in param)
     if len(va) < 2 or len(vb) < 2:
         raise MoorsimError("chart: each --param grid needs n >= 2 points")
-    kind = casefile.case_kind(case)
+    loaded = api.load(case, set_)
     path = output or api.default_output(Path(case).stem, "chart")
-    if kind == "turret":
-        from .analysis.regions import case_region_grid
-
-        with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn(
-                "{task.completed}/{task.total}"), TimeElapsedColumn(), console=err,
-                transient=True) as bar:
-            task = bar.add_task(f"classifying {case}", total=va.size * vb.size)
-            ds = case_region_grid(case, (ka, kb), va, vb, set_,
-                                  lambda done, total: bar.update(task, completed=done))
-        found = sorted({str(r) for r in ds.region.values.ravel()})
-        summary = f"regions found: {', '.join(found)}"
-    elif kind == "spm":
-        from .analysis.sweep import sweep as run
-
-        ds = run(case, {ka: va, kb: vb}, path, "stability", base_overrides=set_)
-        ds.attrs["analysis"] = "chart-spm"
-        counts = sorted({int(v) for v in np.nan_to_num(ds.n_equilibria.values, nan=-1).ravel()})
-        summary = f"numbers of equilibria found: {counts}"
-    else:
-        raise MoorsimError(f"chart: case {case!r} is a {kind} case; charts need a turret "
-                           "or an SPM case")
+    with _progress(f"classifying {case}", counted=True) as update:
+        ds = chart_grid(loaded.system, (ka, kb), va, vb, loaded.case_hash, update)
+    regions = sorted({str(r) for r in ds.region.values.ravel()} - {""})
+    counts = sorted({int(v) for v in np.nan_to_num(ds.n_equilibria.values, nan=-1).ravel()})
+    summary = (f"regions found: {', '.join(regions)}" if regions
+               else f"numbers of equilibria found: {counts}")
     if loci:
-        from .analysis.bifurcation_loci import add_loci, case_loci
+        from .analysis.bifurcation_loci import add_loci
+        from .analysis.bifurcation_loci import loci as trace_loci
 
         box = ((float(va[0]), float(va[-1])), (float(vb[0]), float(vb[-1])))
-        with _spinner("tracing bifurcation loci"):
-            found_loci = case_loci(case, (ka, kb), box, set_)
-        ds = add_loci(ds, found_loci, (ka, kb))
-        summary += f"; {len(found_loci)} bifurcation loci traced"
+        with _progress("tracing bifurcation loci"):
+            found = trace_loci(loaded.system, (ka, kb), box)
+        ds = add_loci(ds, found, (ka, kb))
+        summary += f"; {len(found)} bifurcation loci traced"
     write_dataset(ds, path)
     for png in plot_dataset(ds, path):
         out.print(f"wrote {png}")
@@ -509,19 +454,17 @@ def sweep(case: CaseArg,
               help="Dask scheduler address; default: run here")] = None,
           output: Annotated[Path | None, typer.Option("-o", "--output",
                                                       help="NetCDF result")] = None) -> None:
-    """Sweep case fields over a grid, every point an analysis; filled point by point on
-    disk (a rerun resumes), locally or on a Dask cluster."""
-    from .analysis.sweep import parse_range
+    """Sweep parameters or case fields over a grid, every point an analysis; filled point
+    by point on disk (a rerun resumes), locally or on a Dask cluster."""
     from .analysis.sweep import sweep as run
 
     params = dict(parse_range(p) for p in param)
+    loaded = api.load(case, set_)
     path = output or api.default_output(Path(case).stem, "sweep")
-    with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn(
-            "{task.completed}/{task.total}"), TimeElapsedColumn(), console=err,
-            transient=True) as bar:
-        task = bar.add_task(f"sweeping {case}", total=None)
-        ds = run(case, params, path, analysis, scheduler,
-                 lambda done, total: bar.update(task, completed=done, total=total), set_)
+    with _progress(f"sweeping {case}", counted=True) as update:
+        ds = run(loaded.system, params, path, analysis, scheduler, update,
+                 case_hash=loaded.case_hash)
+    write_dataset(ds, path)
     failed = int((ds.status.values != "ok").sum())
     out.print(f"[bold]{case}[/]: {ds.status.size} points, {failed} failed; wrote {path}")
 
@@ -542,25 +485,11 @@ def hydro(source: Annotated[str, typer.Argument(
     (Capytaine, or imported), retardation functions, infinite-frequency added mass, its
     consistency check and state-space radiation; NetCDF and plots of A, B, |F| and K."""
     from .hydro.database import write_database
-    from .hydro.pipeline import derive, from_source
+    from .io.hydro_case import database_from
     from .plot import plot_dataset
 
-    if Path(source).suffix in (".yaml", ".yml") or casefile_kind_safe(source) == "hydro":
-        from .hydro.case import run_case
-
-        with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn(
-                "{task.completed}/{task.total}"), TimeElapsedColumn(), console=err,
-                transient=True) as bar:
-            task = bar.add_task(f"panel method: {source}", total=None)
-            ds, name = run_case(source, set_, cache,
-                                lambda done, total: bar.update(task, completed=done,
-                                                               total=total))
-    else:
-        if set_:
-            raise MoorsimError("--set applies to hydro cases, not to imported files")
-        with _spinner(f"reading {source}"):
-            ds = derive(from_source(source), t_max or 60.0)
-        name = Path(source).stem
+    with _progress(f"hydrodynamic database: {source}", counted=True) as update:
+        ds, name = database_from(source, set_, cache, t_max, update)
     path = output or api.default_output(name, "hydro")
     write_database(ds, path)
     for png in plot_dataset(ds, path):
@@ -575,14 +504,6 @@ def hydro(source: Annotated[str, typer.Argument(
               f"{100 * float(np.nanmax(d(ds.consistency_added_mass.values))):.2f} %, B within "
               f"{100 * float(np.nanmax(d(ds.consistency_damping.values))):.2f} %; state-space "
               f"orders {d(ds.ss_order.values).tolist()}; wrote {path}")
-
-
-def casefile_kind_safe(source: str) -> str:
-    """The case kind of a bundled name or YAML path; '' for anything else."""
-    try:
-        return casefile.case_kind(source)
-    except MoorsimError:
-        return ""
 
 
 @app.command()

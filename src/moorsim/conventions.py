@@ -26,19 +26,25 @@ FOOT = 0.3048  # m per foot
 POUND_FORCE = 4.4482216152605  # N per lbf
 G = 9.80665  # m/s^2
 
+#: The one vocabulary of state names: name -> (unit, long name). Every system draws its
+#: state layout from here, so results of every case kind share coordinates.
+STATES: dict[str, tuple[str, str]] = {
+    "x": ("m", "CG position along earth x"),
+    "y": ("m", "CG position along earth y"),
+    "psi": ("rad", "heading, counter-clockwise from earth x"),
+    "theta": ("rad", "turret angle, counter-clockwise from earth x"),
+    "u": ("m/s", "surge velocity relative to water (body axes)"),
+    "v": ("m/s", "sway velocity relative to water (body axes)"),
+    "r": ("rad/s", "yaw rate"),
+    "r_T": ("rad/s", "turret yaw rate"),
+}
+#: Degree of freedom of each position state (dominant-DOF labels of modes).
+DOF_OF_STATE: dict[str, str] = {"x": "surge", "y": "sway", "psi": "yaw", "theta": "turret"}
+
 #: Horizontal-plane SPM state: earth position and heading, relative body velocities.
 SPM_STATES: tuple[str, ...] = ("x", "y", "psi", "u", "v", "r")
-SPM_STATE_UNITS: dict[str, str] = {
-    "x": "m", "y": "m", "psi": "rad", "u": "m/s", "v": "m/s", "r": "rad/s",
-}
-SPM_STATE_LONG_NAMES: dict[str, str] = {
-    "x": "CG position along earth x (distance)",
-    "y": "CG position along earth y (offset)",
-    "psi": "heading, counter-clockwise from earth x",
-    "u": "surge velocity relative to water",
-    "v": "sway velocity relative to water",
-    "r": "yaw rate",
-}
+SPM_STATE_UNITS: dict[str, str] = {k: STATES[k][0] for k in SPM_STATES}
+SPM_STATE_LONG_NAMES: dict[str, str] = {k: STATES[k][1] for k in SPM_STATES}
 
 
 def deg2rad(value: float) -> float:

@@ -40,7 +40,7 @@ def _stability_table(rows: list[tuple[str, dict]]) -> Table:
         table.add_column(col, justify="right" if col not in ("case", "type") else "left")
     for name, r in rows:
         table.add_row(name.removeprefix("bernitsas1986-"), str(r["index"]), f"{r['x_L']:.4f}",
-                      f"{r['y_L']:.4f}", f"{r['psi_rad']:.4f}", f"{r['line_length_L']:.4f}",
+                      f"{r['y_L']:.4f}", f"{r['psi']:.4f}", f"{r['line_length_L']:.4f}",
                       f"{r['tension_nd']:.5f}", r["type"], r["unstable_behaviour"])
     return table
 
@@ -84,8 +84,9 @@ def _moorings(out_dir: Path, console: Console) -> list[str]:
 
     rows = []
     for name in MOORINGS:
-        mooring, digest = api.load_mooring(name)
-        ds = statics(mooring.system, mooring.load, mooring.name, digest)
+        loaded = api.load(name)
+        c = loaded.case
+        ds = statics(c.mooring, c.steady_load, c.name, loaded.case_hash)
         path = write_dataset(ds, out_dir / f"{name}_statics.nc")
         plot_dataset(ds, path)
         q = ds.position.values
@@ -99,9 +100,9 @@ def _moorings(out_dir: Path, console: Console) -> list[str]:
 
 def _dynamics(out_dir: Path, console: Console) -> list[str]:
     """Bifurcation diagram of SPM 1 in propeller thrust and the FPSO region chart."""
-    from .analysis.bifurcation_loci import add_loci, case_loci
-    from .analysis.regions import case_region_grid
-    from .analysis.spm_continuation import continuation
+    from .analysis.bifurcation_loci import add_loci, loci
+    from .analysis.branches import continuation
+    from .analysis.chart import chart_grid
 
     loaded = api.load("bernitsas1986-spm1")
     ds = continuation(loaded.system, "propeller_scale", (0.0, 4.0), 0.02,
@@ -112,14 +113,15 @@ def _dynamics(out_dir: Path, console: Console) -> list[str]:
                                                          ds.special_mu.values, strict=True))
     console.print(f"[bold]bernitsas1986-spm1[/] continued in propeller thrust: {found}")
     keys = ("turret.x_L", "depth_m")
-    chart = case_region_grid("garzarios1997-fpso", keys, np.linspace(0.30, 0.50, 11),
-                             np.linspace(400.0, 2000.0, 9))
-    loci = case_loci("garzarios1997-fpso", keys, ((0.30, 0.50), (400.0, 2000.0)))
-    chart = add_loci(chart, loci, keys)
+    fpso = api.load("garzarios1997-fpso")
+    chart = chart_grid(fpso.system, keys, np.linspace(0.30, 0.50, 11),
+                       np.linspace(400.0, 2000.0, 9), fpso.case_hash)
+    found = loci(fpso.system, keys, ((0.30, 0.50), (400.0, 2000.0)))
+    chart = add_loci(chart, found, keys)
     path = write_dataset(chart, out_dir / "garzarios1997-fpso_chart_PH1.nc")
     plot_dataset(chart, path)
     regions = ", ".join(sorted({str(r) for r in chart.region.values.ravel()}))
-    kinds = ", ".join(lc.kind for lc in loci)
+    kinds = ", ".join(lc.kind for lc in found)
     console.print(f"[bold]garzarios1997-fpso[/] region chart at 1 % ABS: regions {regions}; "
                   f"loci traced: {kinds}")
     return [f"| SPM 1, continuation in propeller thrust | {found} |",
@@ -132,7 +134,7 @@ def _summary(out_dir: Path, rows, lines, moor_lines, dyn_lines) -> None:
             "## Critical points and stability", "",
             "| case | # | x/L | y/L | psi [rad] | l/L | T' | type | unstable modes |",
             "|---|---|---|---|---|---|---|---|---|"]
-    text += [f"| {n} | {r['index']} | {r['x_L']:.4f} | {r['y_L']:.4f} | {r['psi_rad']:.4f} | "
+    text += [f"| {n} | {r['index']} | {r['x_L']:.4f} | {r['y_L']:.4f} | {r['psi']:.4f} | "
              f"{r['line_length_L']:.4f} | {r['tension_nd']:.5f} | {r['type']} | "
              f"{r['unstable_behaviour']} |" for n, r in rows]
     text += ["", "## Simulations", "", "| case | moorsim verdict | paper | plots |",

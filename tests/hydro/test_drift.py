@@ -8,7 +8,7 @@ import pytest
 
 from moorsim.errors import CaseError
 from moorsim.hydro import hulls
-from moorsim.hydro.case import load_spec, run_case
+from moorsim.io.hydro_case import load_spec, run_case
 from moorsim.hydro.drift import inertia_matrix, mean_drift, theta_grid
 from moorsim.hydro.panel import solve
 

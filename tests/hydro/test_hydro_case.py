@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from moorsim.errors import CaseError
-from moorsim.hydro.case import load_spec, run_case
+from moorsim.io.hydro_case import load_spec, run_case
 
 SMALL = ["hull.length_m=20", "hull.beam_m=8", "hull.draft_m=3", "water_depth_m=30",
          "frequencies.omega_min_radps=0.3", "frequencies.omega_max_radps=1.5",

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from moorsim.hydro.case import run_case
+from moorsim.io.hydro_case import run_case
 
 pytestmark = pytest.mark.slow
 

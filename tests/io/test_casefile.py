@@ -27,7 +27,7 @@ def test_all_bundled_cases_validate():
             assert len(api.load_turret(name).case.mooring.lines) >= 1
             continue
         if casefile.case_kind(name) == "hydro":
-            from moorsim.hydro.case import load_spec
+            from moorsim.io.hydro_case import load_spec
 
             assert load_spec(name).hull.shape in ("box", "ship", "mesh")
             continue

@@ -56,3 +56,21 @@ def test_bad_hydrostatics(spread):
         solve_statics6(spread.system, np.eye(3))
     with pytest.raises(CaseError, match="C33, C44 and C55 must be > 0"):
         solve_statics6(spread.system, np.zeros((6, 6)))
+
+
+def test_multisegment_line_equilibrium():
+    # The buoyed two-segment line of Wang et al. (2007) on a 289 m tanker: plausible
+    # hydrostatics (A_wp 12500 m^2, V 2e5 m^3, GM_T 5 m, GM_L 400 m). Newton converges;
+    # the vertical pull of the line sinks and trims the hull a little, so the surge offset
+    # is near the 3-DOF one (5.62 m) but not equal to it; with stiff hydrostatics it is.
+    mooring, _ = api.load_mooring("wang2007-spm-buoy-line")
+    rg = 1025 * 9.80665
+    c = np.diag([0.0, 0.0, rg * 12500, rg * 2e5 * 5, rg * 2e5 * 400, 0.0])
+    ext = np.array([mooring.load[0], mooring.load[1], 0.0, 0.0, 0.0, mooring.load[2]])
+    res = solve_statics6(mooring.system, c, ext)
+    total = res.mooring_load + ext - c @ res.q
+    assert np.abs(total[:3]).max() < 1e-3 and np.abs(total[3:]).max() < 1.0
+    three = solve_statics(mooring.system, mooring.load)
+    assert res.q[2] < 0 and res.q[0] == pytest.approx(three.q[0], abs=0.05)
+    stiff = solve_statics6(mooring.system, np.diag([0.0, 0.0, 1e16, 1e18, 1e18, 0.0]), ext)
+    assert np.allclose(stiff.q[[0, 1, 5]], three.q, atol=1e-7)

@@ -36,8 +36,8 @@ import numpy as np
 import xarray as xr
 
 from ..errors import ConvergenceError
+from ..numerics.newton import newton
 from .continuation import Problem, continue_branch
-from .family import CaseFamily
 from .locus import trace_locus
 
 
@@ -88,17 +88,25 @@ class Locus:
     stopped: tuple[str, str]
 
 
-def locus_problem(family: CaseFamily, kind: str, x0: np.ndarray, a0: float, b0: float,
+def _member(system, keys: tuple[str, str]):
+    """The system at values (a, b) of the two keys (parameters or case fields)."""
+    def at(values):
+        return system.with_params({keys[0]: float(values[0]), keys[1]: float(values[1])})
+    return at
+
+
+def locus_problem(family, kind: str, x0: np.ndarray, a0: float, b0: float,
                   spans: tuple[float, float]) -> Problem:
-    """The extended system for a locus of ``kind`` through (x0, a0, b0)."""
-    system = family.system((a0, b0))
+    """The extended system for a locus of ``kind`` through (x0, a0, b0); ``family``
+    maps (a, b) to a system."""
+    system = family((a0, b0))
     scale = system.state_scales()
     n = scale.size
     freq = float(np.max(np.abs(np.linalg.eigvals(system.jacobian(x0)))))
     test = TESTS[kind]
 
     def g(a, b):
-        return test(family.system((a, b)).jacobian(x0), scale, freq)
+        return test(family((a, b)).jacobian(x0), scale, freq)
 
     # normalise by the test's change across the box (state held): an O(1) derivative
     da, db = 1e-3 * spans[0], 1e-3 * spans[1]
@@ -107,7 +115,7 @@ def locus_problem(family: CaseFamily, kind: str, x0: np.ndarray, a0: float, b0: 
 
     def f(y, b):
         x, a = y[:n], y[n]
-        sysab = family.system((a, b))
+        sysab = family((a, b))
         return np.concatenate([np.real(sysab.residual(x)),
                                [test(sysab.jacobian(x), scale, freq) / ref]])
 
@@ -116,7 +124,7 @@ def locus_problem(family: CaseFamily, kind: str, x0: np.ndarray, a0: float, b0: 
                    mu_scale=spans[1], fd_step=1e-6, newton_tol=1e-9, chord=True)
 
 
-def trace(family: CaseFamily, kind: str, x0: np.ndarray, a0: float, b0: float,
+def trace(family, kind: str, x0: np.ndarray, a0: float, b0: float,
           box: tuple[tuple[float, float], tuple[float, float]], step: float = 0.02,
           max_points: int = 400) -> Locus:
     """The locus of ``kind`` through the bifurcation point (x0, a0) at b0, both ways,
@@ -144,29 +152,26 @@ def _kind(special_kind: str) -> str:
     return {"hopf": "hopf", "fold": "static", "branch point": "pitchfork"}[special_kind]
 
 
-def _newton(system, x: np.ndarray, tol: float = 1e-11, max_iter: int = 40) -> np.ndarray:
+def _newton(system, x: np.ndarray) -> np.ndarray:
     """Equilibrium near x by minimum-norm Newton steps (keeps a symmetric state
     symmetric where the Jacobian is singular)."""
-    scale = system.state_scales()
-    for _ in range(max_iter):
-        step = np.linalg.lstsq(system.jacobian(x), -np.real(system.residual(x)),
-                               rcond=1e-13)[0]
-        x = x + step
-        if np.max(np.abs(step) / scale) < tol:
-            return x
-    raise ConvergenceError("equilibrium lost while tracing a pitchfork locus")
+    try:
+        return newton(lambda z: system.residual(z), system.jacobian, x,
+                      system.state_scales(), tol=1e-11, max_iter=40, minimum_norm=True).x
+    except ConvergenceError:
+        raise ConvergenceError("equilibrium lost while tracing a pitchfork locus") from None
 
 
-def trace_pitchfork(family: CaseFamily, x0: np.ndarray, a0: float, b0: float,
+def trace_pitchfork(family, x0: np.ndarray, a0: float, b0: float,
                     box: tuple[tuple[float, float], tuple[float, float]],
                     step: float = 0.02) -> Locus:
     """A pitchfork locus through (x0, a0, b0): zero of the real eigenvalue nearest 0 at
     the equilibrium continued from x0."""
     last = [np.asarray(x0, float)]
-    freq = float(np.max(np.abs(np.linalg.eigvals(family.system((a0, b0)).jacobian(x0)))))
+    freq = float(np.max(np.abs(np.linalg.eigvals(family((a0, b0)).jacobian(x0)))))
 
     def g(a: float, b: float) -> float:
-        system = family.system((a, b))
+        system = family((a, b))
         x = _newton(system, last[0])
         last[0] = x
         lam = np.linalg.eigvals(system.jacobian(x))
@@ -195,34 +200,33 @@ def _near(loci: list[Locus], kind: str, a: float, b: float, spans) -> bool:
     return False
 
 
-def case_loci(case: str, keys: tuple[str, str],
-              box: tuple[tuple[float, float], tuple[float, float]],
-              overrides: list[str] | None = None, lines: int = 2, step: float = 0.02
-              ) -> list[Locus]:
+def loci(system, keys: tuple[str, str],
+         box: tuple[tuple[float, float], tuple[float, float]], lines: int = 2,
+         step: float = 0.02) -> list[Locus]:
     """Every bifurcation locus met by one-parameter continuations in ``keys[0]`` at
     ``lines`` values of ``keys[1]`` across the box (and the other way round), each traced
-    through the box."""
-    from .spm_continuation import family_continuation
+    through the box. ``keys``: parameters or case fields of the system."""
+    from .branches import continuation
 
     spans = (box[0][1] - box[0][0], box[1][1] - box[1][0])
-    family = CaseFamily(case, list(keys), overrides)
-    loci: list[Locus] = []
+    family = _member(system, keys)
+    found: list[Locus] = []
     for along in (0, 1):
         other = 1 - along
         for v in np.linspace(*box[other], lines):
-            fixed = (0.0, float(v)) if along == 0 else (float(v), 0.0)
-            ds = family_continuation(family, along, fixed, box[along], 0.05)
+            line = system.with_params({keys[other]: float(v)})
+            ds = continuation(line, keys[along], box[along], 0.05, start_inside=True)
             for kind, mu, state in zip(ds.special_kind.values, ds.special_mu.values,
                                        ds.special_state.values, strict=True):
                 a, b = (mu, v) if along == 0 else (v, mu)
                 k = _kind(str(kind))
                 outside = not (box[0][0] <= a <= box[0][1] and box[1][0] <= b <= box[1][1])
-                if outside or _near(loci, k, a, b, spans):
+                if outside or _near(found, k, a, b, spans):
                     continue
                 x0 = np.asarray(state, float)
-                loci.append(trace_pitchfork(family, x0, a, b, box, step) if k == "pitchfork"
-                            else trace(family, k, x0, a, b, box, step))
-    return loci
+                found.append(trace_pitchfork(family, x0, a, b, box, step) if k == "pitchfork"
+                             else trace(family, k, x0, a, b, box, step))
+    return found
 
 
 def add_loci(ds: xr.Dataset, loci: list[Locus], keys: tuple[str, str]) -> xr.Dataset:

@@ -49,9 +49,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import xarray as xr
-from scipy.integrate import solve_ivp
 
 from ..errors import ConvergenceError
+from ..numerics.integrate import integrate
 from ..results.provenance import provenance
 from .continuation import _illinois
 
@@ -206,12 +206,11 @@ class _Shooting:
         """phi_T(y0; mu), the bare orbit."""
         y0, period, mu = self.unpack(z)
         self._check_start(y0, period, mu)
-        with np.errstate(over="ignore", invalid="ignore"):  # rejected trial steps
-            sol = solve_ivp(lambda t, y: self.rhs(t, y, mu), (0.0, period), y0,
-                            method="DOP853", rtol=self.rtol, atol=self.rtol * self.s)
-        if sol.status != 0 or not np.all(np.isfinite(sol.y[:, -1])):
+        sol = integrate(lambda t, y: self.rhs(t, y, mu), (0.0, period), y0, "DOP853",
+                        rtol=self.rtol, atol=self.rtol * self.s)
+        if sol.status != 0 or not np.all(np.isfinite(sol.y[-1])):
             raise ConvergenceError(f"orbit integration failed: {sol.message}")
-        return sol.y[:, -1]
+        return sol.y[-1]
 
     def flow_var(self, z: np.ndarray, dense: bool = False):
         """phi_T, the monodromy M, d phi_T / d mu and the solution (for dense output)."""
@@ -230,10 +229,8 @@ class _Shooting:
         atol = np.concatenate([self.rtol * self.s, self.var_rtol * np.outer(self.s, 1 / self.s)
                                .ravel(), self.var_rtol * self.s / self.ms])
         rtol = np.r_[np.full(n, self.rtol), np.full(n * n + n, self.var_rtol)]
-        with np.errstate(over="ignore", invalid="ignore"):  # rejected trial steps
-            sol = solve_ivp(aug, (0.0, period), w0, method="DOP853", rtol=rtol, atol=atol,
-                            dense_output=dense)
-        end = sol.y[:, -1]
+        sol = integrate(aug, (0.0, period), w0, "DOP853", rtol=rtol, atol=atol, dense=dense)
+        end = sol.y[-1]
         if sol.status != 0 or not np.all(np.isfinite(end)):
             raise ConvergenceError(f"orbit integration failed: {sol.message}")
         return end[:n], end[n:n + n * n].reshape(n, n), end[n + n * n:], sol
@@ -311,7 +308,7 @@ def _evaluate(sh: _Shooting, z: np.ndarray, previous: np.ndarray, tol: float) ->
     tangent = vt[-1] if vt[-1] @ previous >= 0 else -vt[-1]
     mult = _nontrivial(mono * sh.s[None, :] / sh.s[:, None], f_s)
     times = np.linspace(0.0, period, N_SAMPLES, endpoint=False)
-    states = sol.sol(times)[:n].T
+    states = sol.dense(times)[:n].T
     orbit = CycleOrbit(mu, period, y0, _half_range(states), mult,
                        bool(np.all(np.abs(mult) < 1.0)), times, states)
     return _State(z, tangent, jac, _Section(z[:n].copy(), normal),

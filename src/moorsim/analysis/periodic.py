@@ -13,9 +13,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from ..errors import ConvergenceError
+from ..numerics.integrate import integrate
 
 
 @dataclass(frozen=True)
@@ -56,12 +56,12 @@ def flow_with_monodromy(rhs, jac, y0, period, rtol=1e-10, atol=None, n_out: int 
     z0 = np.concatenate([y0, np.eye(n).ravel()])
     t_eval = np.linspace(0.0, period, n_out) if n_out else None
     atol_z = None if atol is None else np.concatenate([atol, np.full(n * n, 1e-10)])
-    sol = solve_ivp(aug, (0.0, period), z0, method="DOP853", rtol=rtol,
-                    atol=atol_z if atol_z is not None else 1e-12, t_eval=t_eval)
-    if sol.status != 0:
+    sol = integrate(aug, (0.0, period), z0, "DOP853", t_eval, rtol,
+                    atol_z if atol_z is not None else 1e-12)
+    if sol.status != 0 or not sol.finite:
         raise ConvergenceError(f"orbit integration failed: {sol.message}")
-    end = sol.y[:, -1]
-    return end[:n], end[n:].reshape(n, n), sol.t, sol.y[:n].T
+    end = sol.y[-1]
+    return end[:n], end[n:].reshape(n, n), sol.t, sol.y[:, :n]
 
 
 def shoot(rhs, jac, y0, period0: float, section: int, scales=None, tol: float = 1e-9,

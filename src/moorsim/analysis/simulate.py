@@ -1,8 +1,12 @@
-"""Time integration of a moored vessel with error control, events and a verdict.
+"""Time simulation of any system with error control, events, checkpoints and a verdict.
 
-Integration runs in chunks (adaptive DOP853 within each), so that long runs report
-progress and can checkpoint: with ``checkpoint=path`` the accumulated output is saved
-after every chunk and a rerun with the same case and settings resumes from it.
+Integration runs in chunks (the adaptive integrator of :mod:`moorsim.numerics.integrate`
+within each), so that long runs report progress and can checkpoint: with
+``checkpoint=path`` the accumulated output is saved after every chunk and a rerun with the
+same case and settings resumes from it. The system supplies the events (slack hawser,
+tension limit ...), the outputs along the run (tensions ...) and the state scales that
+make the verdict nondimensional; a blow-up (a velocity beyond :data:`BLOWUP` scales)
+stops the run.
 """
 
 from __future__ import annotations
@@ -16,65 +20,67 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
-from scipy.integrate import solve_ivp
 
 from ..errors import CaseError, SimulationError
-from ..model.case import InitialCondition
-from ..results.names import data_array
+from ..model.case import InitialCondition, SimulationSettings
+from ..numerics.integrate import check_method, integrate
 from ..results.provenance import provenance
-from ..system.spm import SPMSystem
 from .stability import stability as stability_analysis
 from .verdict import judge
 
 LOG = logging.getLogger(__name__)
-#: A velocity beyond this many current speeds (or r beyond it in Uc/L) means blow-up.
+#: A velocity beyond this many of its scales (current speed, or Uc/L for a rate) is a
+#: blow-up.
 BLOWUP = 100.0
 CHUNKS = 100  # progress and checkpoint intervals per run
 
 
-def initial_state(system: SPMSystem, init: InitialCondition, eq: xr.Dataset) -> np.ndarray:
-    """Initial state vector [SI] from an initial condition and the equilibria dataset."""
+def _positions(system, init: InitialCondition, eq: xr.Dataset) -> np.ndarray:
+    """Position states of the start: equilibrium ``from_equilibrium`` plus offsets, or
+    absolute; a free turret's angle turns with the heading offset."""
+    pos = system.positions()
     if init.from_equilibrium is not None:
         k = init.from_equilibrium
         if k > eq.sizes["equilibrium"]:
             raise CaseError(f"simulation.initial.from_equilibrium: value {k} is not allowed: "
                             f"the case has {eq.sizes['equilibrium']} equilibria")
-        base = eq.sel(equilibrium=k)
-        x = float(base.x) + init.dx_m
-        y = float(base.y) + init.dy_m
-        psi = float(base.psi) + init.dpsi_rad
+        base = np.array([float(eq[s].sel(equilibrium=k)) for s in pos])
     else:
-        x, y = float(init.x_m), float(init.y_m)
-        psi = float(init.psi_rad or 0.0) + init.dpsi_rad
-    u0, v0 = (float(a) for a in system.rest_velocities(psi))
-    u = u0 if init.u_mps is None else init.u_mps
-    v = v0 if init.v_mps is None else init.v_mps
-    return np.array([x, y, psi, u, v, init.r_radps])
+        if init.x_m is None or init.y_m is None:
+            raise CaseError("simulation.initial: give x_m and y_m, or from_equilibrium")
+        psi = float(init.psi_rad or 0.0)
+        base = np.array([init.x_m, init.y_m, psi, psi][:len(pos)], float)
+    offset = np.array([init.dx_m, init.dy_m, init.dpsi_rad, init.dpsi_rad][:len(pos)])
+    return base + offset
 
 
-def _events(system: SPMSystem, tension_limit: float | None):
-    lw = system.params()["working_length"]
-    uc = system.params()["current_speed"]
-    big_l = system.length_m
+def initial_state(system, init: InitialCondition, eq: xr.Dataset) -> np.ndarray:
+    """Initial state vector [SI] from an initial condition and the equilibria dataset:
+    at rest over ground unless velocities are given."""
+    y = system.rest_state(_positions(system, init, eq))
+    k = len(system.positions())
+    if init.u_mps is not None:
+        y[k] = init.u_mps
+    if init.v_mps is not None:
+        y[k + 1] = init.v_mps
+    y[k + 2] = init.r_radps
+    return y
 
-    def slack(t, y):
-        return float(np.real(system.line(y).length_m)) - lw
 
-    def limit(t, y):
-        return float(np.real(system.line(y).tension_N)) - tension_limit
+def _blowup(system):
+    k = len(system.positions())
+    scales = system.state_scales()[k:]
 
     def blowup(t, y):
-        return BLOWUP - max(abs(y[3]) / uc, abs(y[4]) / uc, abs(y[5]) * big_l / uc)
+        return BLOWUP - float(np.max(np.abs(y[k:]) / scales))
 
     blowup.terminal = True
-    events = [slack, blowup]
-    if tension_limit is not None:
-        events.append(limit)
-    return events
+    return blowup
 
 
-def _key(system: SPMSystem, y0, t_end, rtol, dt, case_hash) -> str:
-    text = json.dumps([system.case.name, case_hash, list(map(float, y0)), t_end, rtol, dt])
+def _key(system, y0, t_end, rtol, dt, case_hash, method) -> str:
+    text = json.dumps([system.name, case_hash, list(map(float, y0)), t_end, rtol, dt,
+                       method, list(map(float, system.p0))])
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
@@ -96,32 +102,35 @@ def _save_checkpoint(path: Path | None, key, ts, ys, ev_t, ev_kind) -> None:
     os.replace(tmp, path)
 
 
-def integrate(system: SPMSystem, y0: np.ndarray, t_end: float, dt: float, rtol: float,
-              tension_limit: float | None = None,
-              progress: Callable[[float], None] | None = None,
-              checkpoint: Path | None = None, case_hash: str = ""):
-    """Integrate from ``y0`` to ``t_end`` [s] with output every ``dt`` [s].
-
-    Returns times, states (n, 6), event times, event kinds and a divergence message.
-    Raises :class:`SimulationError` if the integrator fails or a state is not finite.
-    """
-    key = _key(system, y0, t_end, rtol, dt, case_hash)
-    saved = _load_checkpoint(checkpoint, key)
-    ts, ys, ev_t, ev_kind = saved or ([0.0], [np.asarray(y0, float)], [], [])
-    atol = rtol * system.state_scales()
-    events = _events(system, tension_limit)
-    names = ["slack", "blowup", "tension_limit"]
+def _grid(t_end: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
     grid = np.arange(0.0, t_end + 0.5 * dt, dt)
     grid[-1] = min(grid[-1], t_end)
     bounds = np.unique(np.linspace(0, grid.size - 1, CHUNKS + 1).round().astype(int))
+    return grid, bounds
+
+
+def run(system, y0: np.ndarray, t_end: float, dt: float, rtol: float, events: list,
+        method: str = "DOP853", progress: Callable[[float], None] | None = None,
+        checkpoint: Path | None = None, case_hash: str = ""):
+    """Integrate from ``y0`` to ``t_end`` [s] with output every ``dt`` [s].
+
+    Returns times, states (n, m), event times, event kinds and a divergence message.
+    Raises :class:`SimulationError` if the integrator fails or a state is not finite.
+    """
+    key = _key(system, y0, t_end, rtol, dt, case_hash, method)
+    saved = _load_checkpoint(checkpoint, key)
+    ts, ys, ev_t, ev_kind = saved or ([0.0], [np.asarray(y0, float)], [], [])
+    atol = rtol * system.state_scales()
+    events = [*events, _blowup(system)]
+    names = [getattr(e, "__name__", f"event{i}") for i, e in enumerate(events)]
+    grid, bounds = _grid(t_end, dt)
     diverged = ""
     for i0, i1 in zip(bounds[:-1], bounds[1:], strict=True):
         if grid[i1] <= ts[-1]:
             continue  # done before a restart
-        with np.errstate(over="ignore", invalid="ignore"):  # rejected trial steps
-            sol = solve_ivp(system.rhs, (grid[i0], grid[i1]), ys[-1], method="DOP853",
-                            t_eval=grid[i0 + 1:i1 + 1], rtol=rtol, atol=atol, events=events)
-        if sol.status == -1 or not np.all(np.isfinite(sol.y)):
+        sol = integrate(system.rhs, (grid[i0], grid[i1]), ys[-1], method,
+                        grid[i0 + 1:i1 + 1], rtol, atol, events)
+        if sol.status == -1 or not sol.finite:
             raise SimulationError(f"integration failed between t = {grid[i0]:.6g} s and "
                                   f"{grid[i1]:.6g} s: {sol.message}; try a smaller rtol or "
                                   "check the case")
@@ -129,10 +138,10 @@ def integrate(system: SPMSystem, y0: np.ndarray, t_end: float, dt: float, rtol: 
             ev_t += list(times)
             ev_kind += [names[i]] * len(times)
         ts += list(sol.t)
-        ys += list(sol.y.T)
-        if sol.status == 1 and sol.t_events[1].size:
-            diverged = (f"velocities exceeded {BLOWUP:g} current speeds at "
-                        f"t = {sol.t_events[1][0]:.6g} s")
+        ys += list(sol.y)
+        if sol.status == 1 and sol.t_events[-1].size:
+            diverged = (f"velocities exceeded {BLOWUP:g} times their scales at "
+                        f"t = {sol.t_events[-1][0]:.6g} s")
             break
         _save_checkpoint(checkpoint, key, ts, ys, ev_t, ev_kind)
         if progress is not None:
@@ -140,54 +149,69 @@ def integrate(system: SPMSystem, y0: np.ndarray, t_end: float, dt: float, rtol: 
     return np.asarray(ts), np.asarray(ys), np.asarray(ev_t), ev_kind, diverged
 
 
-def simulate(system: SPMSystem, t_end_s: float | None = None,
-             initial: InitialCondition | None = None, rtol: float | None = None,
-             output_step_s: float | None = None, tension_limit_N: float | None = None,
+def _settings(system) -> SimulationSettings:
+    case = getattr(system, "case", None)
+    return getattr(case, "simulation", None) or SimulationSettings()
+
+
+def simulate(system, t_end_s: float | None = None, initial: InitialCondition | None = None,
+             rtol: float | None = None, output_step_s: float | None = None,
+             tension_limit_N: float | None = None,
              progress: Callable[[float], None] | None = None, checkpoint: Path | None = None,
-             case_hash: str | None = None, stab: xr.Dataset | None = None) -> xr.Dataset:
+             case_hash: str | None = None, stab: xr.Dataset | None = None,
+             method: str | None = None) -> xr.Dataset:
     """Simulate the case from its (or the given) initial condition; returns the time series
-    with events and a verdict on the long-run behaviour in the attributes."""
-    settings = system.case.simulation
+    of states and outputs with events, and a verdict on the long-run behaviour in the
+    attributes. ``method``: a name of :data:`moorsim.numerics.integrate.METHODS`
+    (default: the system's choice)."""
+    settings = _settings(system)
     t_end = float(t_end_s or settings.t_end_s)
     rtol = float(rtol or settings.rtol)
-    pv = system.params()
-    tscale = system.length_m / pv["current_speed"]
-    dt = float(output_step_s or settings.output_step_s or tscale / 20.0)
-    limit = tension_limit_N or settings.tension_limit_N or system.case.hawser.breaking_strength_N
+    tscale = system.time_scale()
+    dt = float(output_step_s or settings.output_step_s or system.output_step())
+    method = check_method(method or system.integrator())
     if t_end <= 0 or dt <= 0:
         raise CaseError(f"simulation: t_end {t_end} s and output step {dt} s must be > 0")
     stab = stability_analysis(system, case_hash=case_hash) if stab is None else stab
     _warn_output_step(stab, dt)
     y0 = initial_state(system, initial or settings.initial, stab)
-    t, y, ev_t, ev_kind, diverged = integrate(system, y0, t_end, dt, rtol, limit, progress,
-                                              checkpoint, case_hash or "")
-    ds = _dataset(system, t, y, ev_t, ev_kind, tscale)
-    ds = ds.assign(equilibrium_x_L=stab.x_L, equilibrium_y_L=stab.y_L,
-                   equilibrium_stable=stab.stable)
-    eq_nd = _nondim(system, np.stack([stab[s].values for s in system.state_names], axis=-1))
-    signals = {"x": y[:, 0], "y": y[:, 1], "psi": y[:, 2], "tension": ds.tension.values}
-    verdict = judge(t, _nondim(system, y), eq_nd, stab.stable.values, signals, diverged)
-    ds.attrs.update(provenance("simulate", system.case.name, case_hash, method="DOP853",
+    events = system.events(tension_limit_N=tension_limit_N)
+    t, y, ev_t, ev_kind, diverged = run(system, y0, t_end, dt, rtol, events, method,
+                                        progress, checkpoint, case_hash or "")
+    ds = _dataset(system, t, y, ev_t, ev_kind, tscale, stab)
+    ds.attrs.update(provenance("simulate", system.name, case_hash, method=method,
                                rtol=rtol, output_step_s=dt, t_end_s=t_end,
                                initial=[float(a) for a in y0]))
-    ds.attrs.update(verdict.attrs(tscale))
-    if verdict.kind == "limit cycle":
-        refined = _refine_cycle(system, y[-1], verdict.period_s)
-        ds.attrs.update(refined)
-        if refined["limit_cycle_shooting"] == "converged":
-            moduli = sorted(refined["limit_cycle_floquet_moduli"], key=lambda m: abs(m - 1))
-            ds.attrs["verdict_message"] += (
-                f"; by shooting {refined['limit_cycle_period_shooting_s']:.6g} s, "
-                f"{'stable' if refined['limit_cycle_stable'] else 'unstable'} "
-                f"(largest other Floquet modulus {max(moduli[1:]):.3g})")
-    ds.attrs.update(length_m=system.length_m, current_speed_mps=pv["current_speed"],
-                    time_scale_s=tscale)
+    ds.attrs.update(_verdict(system, t, y, ds, stab, diverged, tscale))
+    ds.attrs.update(system.result_attrs())
     if checkpoint is not None and checkpoint.exists():
         checkpoint.unlink()
     return ds
 
 
-def _refine_cycle(system: SPMSystem, start: np.ndarray, period: float) -> dict:
+def _verdict(system, t, y, ds, stab, diverged, tscale) -> dict:
+    """Verdict attributes, refined by shooting when the run ends on a limit cycle."""
+    scales = system.state_scales()
+    eq = np.stack([stab[s].values for s in system.state_names], axis=-1).reshape(
+        -1, len(system.state_names))
+    signals = {s: y[:, i] for i, s in enumerate(system.positions())}
+    if "tension" in ds:
+        signals["tension"] = ds.tension.values
+    verdict = judge(t, y / scales, eq / scales, stab.stable.values, signals, diverged)
+    attrs = verdict.attrs(tscale)
+    if verdict.kind == "limit cycle":
+        refined = _refine_cycle(system, y[-1], verdict.period_s)
+        attrs.update(refined)
+        if refined["limit_cycle_shooting"] == "converged":
+            moduli = sorted(refined["limit_cycle_floquet_moduli"], key=lambda m: abs(m - 1))
+            attrs["verdict_message"] += (
+                f"; by shooting {refined['limit_cycle_period_shooting_s']:.6g} s, "
+                f"{'stable' if refined['limit_cycle_stable'] else 'unstable'} "
+                f"(largest other Floquet modulus {max(moduli[1:]):.3g})")
+    return attrs
+
+
+def _refine_cycle(system, start: np.ndarray, period: float) -> dict:
     """Shooting from the simulation's end: the exact period and the Floquet multipliers."""
     from ..errors import ConvergenceError
     from .periodic import shoot
@@ -213,29 +237,25 @@ def _warn_output_step(stab: xr.Dataset, dt: float) -> None:
                     "itself is error-controlled)", dt, finite.min())
 
 
-def _nondim(system: SPMSystem, y: np.ndarray) -> np.ndarray:
-    big_l, uc = system.length_m, system.params()["current_speed"]
-    return y / np.array([big_l, big_l, 1.0, uc, uc, uc / big_l])
-
-
-def _dataset(system: SPMSystem, t, y, ev_t, ev_kind, tscale) -> xr.Dataset:
-    line = system.line(y.T)
-    big_l = system.length_m
-    pv = system.params()
-    qscale = 0.5 * system.case.water_density_kgpm3 * big_l**2 * pv["current_speed"] ** 2
-    ds = xr.Dataset(coords={"time": ("time", t, {"units": "s", "long_name": "time"})})
-    ds = ds.assign_coords(time_nd=("time", t / tscale, {"units": "1",
-                                                        "long_name": "time over L/Uc"}))
+def _dataset(system, t, y, ev_t, ev_kind, tscale, stab) -> xr.Dataset:
+    """States and outputs against time, events, and the equilibria for reference."""
+    ds = xr.Dataset(coords={"time": ("time", t, {"units": "s", "long_name": "time"}),
+                            **system.output_coords()})
+    ds = ds.assign_coords(time_nd=("time", t / tscale, {
+        "units": "1", "long_name": "time over the time scale"}))
+    units = system.state_units()
     for i, name in enumerate(system.state_names):
-        ds[name] = data_array(name, ("time",), y[:, i])
-    ds["line_length"] = data_array("line_length", ("time",), line.length_m)
-    ds["tension"] = data_array("tension", ("time",), line.tension_N)
-    ds["line_angle"] = data_array("line_angle", ("time",), line.gamma_rad)
-    ds["x_L"] = data_array("x_L", ("time",), y[:, 0] / big_l)
-    ds["y_L"] = data_array("y_L", ("time",), y[:, 1] / big_l)
-    ds["tension_nd"] = data_array("tension_nd", ("time",), line.tension_N / qscale)
+        ds[name] = xr.DataArray(y[:, i], dims="time",
+                                attrs={"units": units[name][0], "long_name": units[name][1]})
+    for name, out in system.outputs(y.T).items():
+        dims = ("time",) if out.dim is None else (out.dim, "time")
+        ds[name] = xr.DataArray(np.asarray(out.values), dims=dims,
+                                attrs={"units": out.units, "long_name": out.long_name})
     ds["event_time"] = xr.DataArray(np.asarray(ev_t, float), dims="event",
                                     attrs={"units": "s", "long_name": "event time"})
     ds["event_kind"] = xr.DataArray(np.asarray(ev_kind, dtype=object), dims="event",
-                                    attrs={"long_name": "slack, tension_limit or blowup"})
-    return ds
+                                    attrs={"long_name": "event function that fired"})
+    big_l = system.length_m
+    return ds.assign(equilibrium_x_L=("equilibrium", stab.x.values / big_l),
+                     equilibrium_y_L=("equilibrium", stab.y.values / big_l),
+                     equilibrium_stable=stab.stable)

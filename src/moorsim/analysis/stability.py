@@ -1,8 +1,10 @@
-"""Linear stability of equilibria: eigenvalues, eigenvectors, periods, classification.
+"""Linear stability of the equilibria of any system: eigenvalues, eigenvectors, periods,
+damping ratios, dominant DOF of each mode and a classification.
 
-The Jacobian of the state equations at an equilibrium is the paper's ``B^-1 A`` (eq. 47,
-Appendix B) in other state coordinates; eigenvalues do not depend on that choice.
-Eigenvalues are given in 1/s and nondimensional, in units of Uc/L (time scale L/Uc).
+For the SPM the Jacobian at an equilibrium is the paper's ``B^-1 A`` (eq. 47, Appendix B)
+in other state coordinates; eigenvalues do not depend on that choice. Eigenvalues are
+given in 1/s and nondimensional, in units of the system's time scale (L/Uc with a
+current).
 """
 
 from __future__ import annotations
@@ -10,17 +12,9 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ..results.provenance import provenance
-from ..system.spm import SPMSystem
-from .equilibria import (
-    GRID,
-    equilibrium_attrs,
-    equilibrium_variables,
-    find_equilibria,
-    warn_utilisation,
-)
+from ..conventions import DOF_OF_STATE
+from .equilibria import equilibrium_dataset, find_equilibria
 
-DOF_NAMES = ("surge", "sway", "yaw")
 #: Real parts within this fraction of the largest |lambda| count as zero (marginal).
 MARGINAL = 1e-9
 
@@ -59,21 +53,25 @@ def classify(lam: np.ndarray) -> tuple[str, int]:
     return ("unstable spiral" if unst_complex else "saddle"), n_unst
 
 
-def mode_dof(vec: np.ndarray, length: float) -> str:
-    """Dominant degree of freedom of an eigenvector: positions as x/L, y/L, psi."""
-    mag = np.abs(vec[:3]) / np.array([length, length, 1.0])
-    return DOF_NAMES[int(np.argmax(mag))]
+def mode_dof(vec: np.ndarray, system) -> str:
+    """Dominant degree of freedom of an eigenvector: positions over their scales
+    (x/L, y/L, angles in rad)."""
+    pos = system.positions()
+    scales = system.state_scales()[:len(pos)]
+    mag = np.abs(vec[:len(pos)]) / scales
+    return DOF_OF_STATE[pos[int(np.argmax(mag))]]
 
 
 def mode_behaviour(lam: complex, dof: str) -> str:
     """Plain name of an unstable mode: fishtailing (oscillatory yaw), galloping (oscillatory
     sway), surge oscillation, or a divergence in its dominant DOF."""
     if lam.imag != 0.0:
-        return {"yaw": "fishtailing", "sway": "galloping", "surge": "surge oscillation"}[dof]
+        return {"yaw": "fishtailing", "sway": "galloping", "surge": "surge oscillation",
+                "turret": "turret oscillation"}[dof]
     return f"{dof} divergence"
 
 
-def _eigen(system: SPMSystem, states: list[np.ndarray], p=None):
+def _eigen(system, states: list[np.ndarray], p=None):
     n = len(system.state_names)
     lams = np.zeros((len(states), n), complex)
     vecs = np.zeros((len(states), n, n), complex)
@@ -84,34 +82,40 @@ def _eigen(system: SPMSystem, states: list[np.ndarray], p=None):
         kind, count = classify(lam)
         kinds.append(kind)
         counts.append(count)
-        dofs.append([mode_dof(vec[:, j], system.length_m) for j in range(n)])
+        dofs.append([mode_dof(vec[:, j], system) for j in range(n)])
         behaviours.append(", ".join(sorted({mode_behaviour(lam[j], dofs[-1][j])
                                             for j in range(n) if lam[j].real > 0})) or "none")
     return lams, vecs, kinds, counts, dofs, behaviours
 
 
-def stability(system: SPMSystem, p=None, case_hash: str | None = None) -> xr.Dataset:
+def stability(system, p=None, case_hash: str | None = None) -> xr.Dataset:
     """Every equilibrium with its eigen-analysis: the variables of
     :func:`~moorsim.analysis.equilibria.equilibria` plus eigenvalues (1/s and in units of
-    Uc/L), eigenvectors, natural periods, damping ratios, dominant DOF of each mode, the
-    behaviour of unstable modes, the classification and the unstable count."""
+    the time scale), eigenvectors, natural periods, damping ratios, dominant DOF of each
+    mode, the behaviour of unstable modes, the classification and the unstable count."""
     states, rejected = find_equilibria(system, p)
-    warn_utilisation(system, states, p)
-    attrs = equilibrium_attrs(system, p, rejected)
-    tscale = attrs["time_scale_s"]
+    return stability_of(system, states, p, rejected, case_hash)
+
+
+def stability_of(system, states: list[np.ndarray], p=None, rejected: int = 0,
+                 case_hash: str | None = None) -> xr.Dataset:
+    """The stability dataset of equilibria already found."""
+    tscale = system.time_scale(p)
+    n = len(system.state_names)
     lams, vecs, kinds, counts, dofs, behaviours = _eigen(system, states, p)
+    lams, vecs = lams.reshape(-1, n), vecs.reshape(-1, n, n)
     em, esm, eq = ("equilibrium", "mode"), ("equilibrium", "state", "mode"), ("equilibrium",)
-    with np.errstate(divide="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore"):
         period = np.where(np.abs(lams.imag) > 0, 2 * np.pi / np.abs(lams.imag), np.inf)
-    data = equilibrium_variables(system, states, p)
-    data.update(
+        zeta = np.where(np.abs(lams) > 0, -lams.real / np.abs(lams), 0.0)
+    extra = dict(
         eigenvalue_real=(em, lams.real, _a("1/s", "real part of eigenvalue (growth rate)")),
         eigenvalue_imag=(em, lams.imag, _a("rad/s", "imaginary part of eigenvalue")),
-        eigenvalue_nd_real=(em, lams.real * tscale, _a("1", "Re lambda in units of Uc/L")),
-        eigenvalue_nd_imag=(em, lams.imag * tscale, _a("1", "Im lambda in units of Uc/L")),
+        eigenvalue_nd_real=(em, lams.real * tscale, _a("1", "Re lambda times the time scale")),
+        eigenvalue_nd_imag=(em, lams.imag * tscale, _a("1", "Im lambda times the time scale")),
         natural_period=(em, period, _a("s", "damped period 2 pi/|Im lambda| (inf: none)")),
-        damping_ratio=(em, -lams.real / np.abs(lams),
-                       _a("1", "damping ratio -Re lambda/|lambda| (negative: growing)")),
+        damping_ratio=(em, zeta, _a("1", "damping ratio -Re lambda/|lambda| (negative: "
+                                         "growing)")),
         eigenvector_real=(esm, vecs.real, _a("1", "real part of unit eigenvector (SI)")),
         eigenvector_imag=(esm, vecs.imag, _a("1", "imaginary part of unit eigenvector")),
         mode_dof=(em, np.array(dofs, dtype=object).reshape(lams.shape),
@@ -122,12 +126,9 @@ def stability(system: SPMSystem, p=None, case_hash: str | None = None) -> xr.Dat
         unstable_behaviour=(eq, np.array(behaviours, dtype=object),
                             _a("", "fishtailing, galloping, divergence ...")),
     )
-    attrs.update(provenance("stability", system.case.name, case_hash, grid=GRID,
-                            jacobian="complex-step"))
-    coords = {"equilibrium": np.arange(1, len(states) + 1),
-              "mode": np.arange(1, len(system.state_names) + 1),
-              "state": list(system.state_names)}
-    return xr.Dataset(data, coords=coords, attrs=attrs)
+    ds = equilibrium_dataset(system, states, p, rejected, "stability", case_hash, extra,
+                             jacobian="system")
+    return ds.assign_coords(mode=np.arange(1, n + 1))
 
 
 def _a(units: str, long_name: str) -> dict[str, str]:

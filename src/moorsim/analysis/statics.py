@@ -107,3 +107,16 @@ def statics(ms: MooringSystem, load=(0.0, 0.0, 0.0), name: str = "", case_hash: 
     ds.attrs.update(provenance("statics", name, case_hash, iterations=res.iterations))
     ds.attrs.update(depth_m=ms.depth, load_N=list(map(float, load)))
     return ds
+
+
+def statics6(case):
+    """Six-DOF equilibrium of a moored case under its steady load, with its hydrostatics
+    (:class:`moorsim.lines.statics6.Statics6Result`)."""
+    from ..errors import CaseError
+    from ..lines.statics6 import solve_statics6
+
+    if getattr(case, "hydrostatics", None) is None:
+        raise CaseError(f"case {case.name!r}: 6-DOF statics needs a 'hydrostatics' block "
+                        "(c33_Npm, c44_Nmprad, c55_Nmprad)")
+    fx, fy, mz = case.steady_load
+    return solve_statics6(case.mooring, case.hydrostatics, np.array([fx, fy, 0.0, 0.0, 0.0, mz]))

@@ -37,6 +37,7 @@ from ..model import (
     Wind,
     parse_key,
 )
+from ..model.hull import HullInertia
 from .schema import CaseSpec, ExpansionSpec, ManoeuvringSpec
 
 BUNDLED_PACKAGE = "moorsim.cases"
@@ -253,10 +254,12 @@ def _manoeuvring(spec: ManoeuvringSpec, length: float, rho: float) -> Manoeuvrin
     prop = spec.propeller or ExpansionSpec()
     field = "vessel.manoeuvring"
     am = spec.added_mass
+    inertia = HullInertia(
+        spec.mass * s(3), spec.yaw_inertia * s(5), added_mass_surge_kg=-am.X_udot * s(3),
+        added_mass_sway_kg=-am.Y_vdot * s(3), added_inertia_yaw_kgm2=-am.N_rdot * s(5),
+        added_mass_sway_yaw_kgm=-am.Y_rdot * s(4), added_mass_yaw_sway_kgm=-am.N_vdot * s(4))
     return ManoeuvringModel(
-        mass_kg=spec.mass * s(3), yaw_inertia_kgm2=spec.yaw_inertia * s(5),
-        X_udot=am.X_udot * s(3), Y_vdot=am.Y_vdot * s(3), Y_rdot=am.Y_rdot * s(4),
-        N_vdot=am.N_vdot * s(4), N_rdot=am.N_rdot * s(5),
+        inertia,
         X=_expansion(spec.hull.X, scales, False, f"{field}.hull.X"),
         Y=_expansion(spec.hull.Y, scales, False, f"{field}.hull.Y"),
         N=_expansion(spec.hull.N, scales, True, f"{field}.hull.N"),

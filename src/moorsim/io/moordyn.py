@@ -19,9 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import CaseError, Unsupported
-from ..lines.linetypes import LineType
-from ..lines.multiseg import Connector, Segment
-from ..lines.system import MooringLine, MooringSystem
+from ..model.lines import Connector, LineType, MooringLine, MooringSystem, Segment
 
 SECTION = re.compile(r"^-+\s*(.*?)\s*-*$")
 FIXED = {"fixed", "fix", "anchor"}

@@ -1,29 +1,23 @@
-"""Load ``kind: mooring`` case files into :class:`moorsim.lines.system.MooringSystem`."""
+"""Build ``kind: mooring`` case files into :class:`moorsim.model.moored.MooredCase`: the
+lines (:class:`moorsim.model.lines.MooringSystem`), the hull and its linear damping, the
+summed steady load."""
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
 from pydantic import ValidationError
 
 from ..errors import CaseError
-from ..lines.linetypes import LineType, line_type
-from ..lines.multiseg import Connector, Segment
-from ..lines.system import MooringLine, MooringSystem, Turret
+from ..lines.linetypes import line_type
+from ..model.hull import HullInertia
+from ..model.lines import Connector, LineType, MooringLine, MooringSystem, Segment, Turret
+from ..model.moored import MooredCase
+from ..physics.hull_damping import LinearDamping
 from .casefile import _format_error
 from .mooring_schema import LineTypeSpec, MooringCaseSpec
-
-
-@dataclass(frozen=True)
-class MooringCase:
-    """A validated mooring case: the system and its steady load (Fx, Fy, Mz)."""
-
-    name: str
-    system: MooringSystem
-    load: tuple[float, float, float]
-    spec: MooringCaseSpec
 
 
 def _line_type(name: str, spec: LineTypeSpec) -> LineType:
@@ -51,17 +45,42 @@ def validate_mooring(raw: dict[str, Any], source: str) -> MooringCaseSpec:
         raise CaseError(_format_error(err, source, MooringCaseSpec)) from None
 
 
-def to_mooring(spec: MooringCaseSpec) -> MooringCase:
-    """The frozen mooring system of a validated case."""
-    types = {k: _line_type(k, v) for k, v in spec.line_types.items()}
-    lines = tuple(_line(ln, types) for ln in spec.lines)
-    turret = None if spec.turret is None else Turret((spec.turret.x_m, spec.turret.y_m),
-                                                     spec.turret.locked)
-    system = MooringSystem(spec.depth_m, lines, turret, spec.water_density_kgpm3,
-                           spec.gravity_mps2)
+def _steady(spec: MooringCaseSpec) -> tuple[float, float, float]:
+    """The summed steady load (Fx, Fy [N] earth, Mz [N m])."""
     parts = spec.loads if isinstance(spec.loads, list) else [spec.loads]
-    load = tuple(float(sum(v)) for v in zip(*(
+    if not parts:
+        return (0.0, 0.0, 0.0)
+    return tuple(float(sum(v)) for v in zip(*(
         (p.force_N * math.cos(math.radians(p.direction_deg)),
          p.force_N * math.sin(math.radians(p.direction_deg)), p.moment_Nm) for p in parts),
-        strict=True)) if parts else (0.0, 0.0, 0.0)
-    return MooringCase(spec.name, system, load, spec)
+        strict=True))
+
+
+def to_mooring(spec: MooringCaseSpec) -> MooredCase:
+    """The frozen model of a validated mooring case."""
+    types = {k: _line_type(k, v) for k, v in spec.line_types.items()}
+    lines = tuple(_line(ln, types) for ln in spec.lines)
+    t = spec.turret
+    turret = None if t is None else Turret((t.x_m, t.y_m), t.locked, t.inertia_kgm2,
+                                           t.damping_Nmsprad)
+    system = MooringSystem(spec.depth_m, lines, turret, spec.water_density_kgpm3,
+                           spec.gravity_mps2)
+    hull = damping = None
+    if spec.hull is not None:
+        hull = HullInertia(**spec.hull.model_dump())
+        damping = LinearDamping(hull.damping_surge_Nspm, hull.damping_sway_Nspm,
+                                hull.damping_yaw_Nmsprad)
+    return MooredCase(spec.name, hull, system, damping, steady_load=_steady(spec),
+                      description=spec.description, spec=spec,
+                      hydrostatics=_hydrostatics(spec))
+
+
+def _hydrostatics(spec: MooringCaseSpec):
+    """The 6x6 hydrostatic restoring matrix of the case's ``hydrostatics`` block."""
+    hs = spec.hydrostatics
+    if hs is None:
+        return None
+    c = np.zeros((6, 6))
+    c[2, 2], c[3, 3], c[4, 4] = hs.c33_Npm, hs.c44_Nmprad, hs.c55_Nmprad
+    c[2, 4] = c[4, 2] = hs.c35_Nprad
+    return c

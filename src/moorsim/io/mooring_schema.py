@@ -87,6 +87,10 @@ class TurretSpec(Strict):
     x_m: float = Field(description="turret centre ahead of the CG [m]")
     y_m: float = Field(0.0, description="turret centre to port of the CG [m]")
     locked: bool = Field(False, description="true: the turret turns with the hull")
+    inertia_kgm2: Positive | None = Field(
+        None, description="turret yaw inertia [kg m^2]; needed for dynamics of a free turret")
+    damping_Nmsprad: NonNegative = Field(0.0, description="bearing damping between turret "
+                                                           "and hull [N m s/rad]")
 
 
 class SteadyLoadSpec(Strict):

@@ -1,33 +1,27 @@
-"""Load ``kind: turret`` case files into :class:`moorsim.system.turret.TurretCase`."""
+"""Build ``kind: turret`` case files into :class:`moorsim.model.moored.MooredCase`: hull
+inertia (Clarke added masses by default), the current model, the legs anchored for their
+pretension, wind."""
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Any
 
 from pydantic import ValidationError
 
 from ..conventions import KNOT
 from ..errors import CaseError
+from ..lines.legs import spread_legs
+from ..model.hull import HullInertia
 from ..model.monomial import Monomial, parse_key
+from ..model.moored import MooredCase
 from ..model.vessel import ForceExpansion
+from ..physics.added_mass import clarke_added_masses
 from ..physics.current_loads import LeiteCurrentModel
 from ..physics.current_models import CrossFlowStripModel, DerivativeCurrentModel
-from ..system.garzarios1997 import clarke_added_masses
-from ..system.turret import TurretCase, TurretVessel
-from ..system.turret_legs import spread_legs
 from .casefile import _format_error
 from .mooring_case import _line_type
 from .turret_schema import TurretCaseSpec
-
-
-@dataclass(frozen=True)
-class TurretCaseFile:
-    """A validated turret case: the SI case and its schema object."""
-
-    case: TurretCase
-    spec: TurretCaseSpec
 
 
 def validate_turret(raw: dict[str, Any], source: str) -> TurretCaseSpec:
@@ -38,17 +32,16 @@ def validate_turret(raw: dict[str, Any], source: str) -> TurretCaseSpec:
         raise CaseError(_format_error(err, source, TurretCaseSpec)) from None
 
 
-def _vessel(spec: TurretCaseSpec) -> TurretVessel:
+def _vessel(spec: TurretCaseSpec) -> HullInertia:
     h = spec.hull
     a22, a66 = clarke_added_masses(h.length_m, h.beam_m, h.draft_m, h.block_coefficient,
                                    spec.water_density_kgpm3)
     m = h.displacement_kg
-    return TurretVessel(
+    return HullInertia(
         m, m * (h.yaw_gyradius_L * h.length_m) ** 2,
         0.05 * m if h.added_mass_surge_kg is None else h.added_mass_surge_kg,
         a22 if h.added_mass_sway_kg is None else h.added_mass_sway_kg,
-        a66 if h.added_inertia_yaw_kgm2 is None else h.added_inertia_yaw_kgm2,
-        spec.turret.inertia_kgm2, spec.turret.damping_Nmsprad)
+        a66 if h.added_inertia_yaw_kgm2 is None else h.added_inertia_yaw_kgm2)
 
 
 def _current_model(spec: TurretCaseSpec):
@@ -99,7 +92,7 @@ def _wind(spec: TurretCaseSpec):
                              spec.hull.length_m)
 
 
-def to_turret(spec: TurretCaseSpec) -> TurretCase:
+def to_turret(spec: TurretCaseSpec) -> MooredCase:
     """The SI turret case of a validated spec (anchors placed for the pretension)."""
     legs, t = spec.legs, spec.turret
     line = _line_type("leg", legs.line_type)
@@ -114,9 +107,11 @@ def to_turret(spec: TurretCaseSpec) -> TurretCase:
     fair_z = -spec.hull.draft_m if t.fairlead_z_m is None else t.fairlead_z_m
     mooring = spread_legs(spec.depth_m, angles, length, line,
                           _pretension(spec, model, line.mbl), tx, t.radius_m, fair_z,
-                          spec.water_density_kgpm3, spec.gravity_mps2)
+                          spec.water_density_kgpm3, spec.gravity_mps2, t.inertia_kgm2,
+                          t.damping_Nmsprad)
     wind = spec.wind
-    return TurretCase(spec.name, _vessel(spec), model, mooring, _current_speed(spec),
+    return MooredCase(spec.name, _vessel(spec), mooring, model, _current_speed(spec),
                       math.radians(spec.current.direction_deg), _wind(spec),
                       0.0 if wind is None else wind.speed_mps,
-                      math.radians(180.0 if wind is None else wind.direction_deg), legs.drag)
+                      math.radians(180.0 if wind is None else wind.direction_deg),
+                      line_drag=legs.drag, description=spec.description, spec=spec)

@@ -79,3 +79,41 @@ def system_drag(ms, loads, q, velocity, current=(0.0, 0.0), share: float = 1.0) 
         out[:2] += f[:2]
         out[2] += arm[0] * f[1] - arm[1] * f[0]
     return out
+
+
+def turret_drag(ms, loads, q, velocity, turret_x: float) -> tuple[float, float, float, float]:
+    """Drag of the lines of a free turret: hull force (body axes) and moment [N, N m]
+    passed through the bearing, and the moment about the turret axis [N m].
+
+    ``q`` = (x, y, psi, theta); ``velocity`` = (u, v, r, r_T), the hull's velocity through
+    the water in body axes and the two yaw rates; the turret centre sits ``turret_x``
+    [m] ahead of the CG.
+    """
+    from ..physics.catenary_shape import shape
+
+    x, y, psi, _ = q
+    u, v, r, rt = velocity
+    a, cat = ms.arrays(), loads.catenary
+    c, s = np.cos(psi), np.sin(psi)
+    centre = np.array([x + c * turret_x, y + s * turret_x])
+    # turret centre through the water: the CG's (earth axes) plus r x arm
+    v_centre = np.array([c * u - s * v, s * u + c * v]) + r * turret_x * np.array([-s, c])
+    force, moment = np.zeros(2), 0.0
+    for i, line in enumerate(ms.lines):
+        anchor, fair = a["anchor"][i], loads.fairleads[i]
+        arm = fair[:2] - centre
+        vel_f = np.array([v_centre[0] - rt * arm[1], v_centre[1] + rt * arm[0], 0.0])
+        d = fair[:2] - anchor[:2]
+        xf = float(np.hypot(*d))
+        e = d / xf if xf > 0 else np.array([1.0, 0.0])
+        sh, zh = shape(int(cat.profile[i]), cat.HF[i], cat.VF[i], cat.HA[i], cat.VA[i],
+                       cat.LBot[i], a["L"][i], a["ea"][i], a["w"][i], a["cb"][i], xf,
+                       fair[2] - anchor[2])
+        pts = np.column_stack([anchor[0] + sh * e[0], anchor[1] + sh * e[1], anchor[2] + zh])
+        lt = line.line_type
+        f = line_drag(pts, float(cat.LBot[i]), vel_f, lt.d_vol, lt.cd_normal, lt.cd_axial,
+                      ms.rho)
+        force += f[:2]
+        moment += arm[0] * f[1] - arm[1] * f[0]
+    bx, by = c * force[0] + s * force[1], -s * force[0] + c * force[1]
+    return bx, by, turret_x * by, moment

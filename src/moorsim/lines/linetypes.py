@@ -20,10 +20,9 @@ These are preliminary-design values; use the maker's data where available.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
-from ..conventions import G
 from ..errors import CaseError
+from ..model.lines import LineType
 
 CHAIN_GRADES = {"ORQ": 0.0211, "R3": 0.0223, "R3S": 0.0249, "R4": 0.0274, "R4S": 0.0304,
                 "R5": 0.0320}
@@ -40,28 +39,6 @@ CHAINS = {  # mass per d^2, EA per d^2, volume-equivalent diameter ratio
     "chain": (19.9e3, 0.854e11, 1.80),  # studless
     "chain_studlink": (21.9e3, 1.01e11, 1.89),
 }
-
-
-@dataclass(frozen=True)
-class LineType:
-    """Properties of one line type (SI): ``mass_per_m`` [kg/m] in air, ``ea`` [N],
-    ``mbl`` minimum breaking load [N], ``d_vol`` volume-equivalent diameter [m] that sets
-    the buoyancy, ``d_nom`` nominal diameter [m]; drag and added-mass coefficients
-    (normal, axial) on ``d_vol``."""
-
-    name: str
-    d_nom: float
-    d_vol: float
-    mass_per_m: float
-    ea: float
-    mbl: float
-    cd_normal: float = 1.2
-    cd_axial: float = 0.0
-    ca_normal: float = 1.0
-
-    def weight_in_water(self, rho: float = 1025.0, g: float = G) -> float:
-        """Submerged weight per unit length [N/m] (negative: buoyant)."""
-        return (self.mass_per_m - rho * math.pi / 4.0 * self.d_vol**2) * g
 
 
 def line_type(material: str, d_nom: float, grade: str = "R4", name: str | None = None

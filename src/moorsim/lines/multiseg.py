@@ -16,27 +16,6 @@ import numpy as np
 
 from ..errors import CaseError, ConvergenceError
 from ..physics.catenary import catenary
-from .linetypes import LineType
-
-
-@dataclass(frozen=True)
-class Segment:
-    """One uniform stretch of line: type and unstretched length [m]."""
-
-    line_type: LineType
-    length: float
-
-
-@dataclass(frozen=True)
-class Connector:
-    """A point between two segments: lumped mass [kg] and displaced volume [m^3]."""
-
-    mass_kg: float = 0.0
-    volume_m3: float = 0.0
-
-    def net_weight(self, rho: float, g: float) -> float:
-        """Downward force in water [N] (negative: net buoyancy)."""
-        return (self.mass_kg - rho * self.volume_m3) * g
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,8 @@ roll). Fairleads move rigidly with the hull; every line gives its 3-D fairlead f
 force ``-C (q - q_float)`` about the reference point, with ``C`` a 6x6 matrix [N/m, N m/rad]
 (heave, roll, pitch terms; ``C33 = rho g A_wp``, ``C44 = rho g V GM_T``,
 ``C55 = rho g V GM_L``), so that the vessel floats at ``q_float`` with no moorings and no
-load. Turrets are treated as locked in 6 DOF.
+load. Turrets are treated as locked in 6 DOF. Multi-segment lines (connectors: clumps,
+buoys) are solved in the vertical plane through anchor and fairlead, as in 3 DOF.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import numpy as np
 
 from ..errors import CaseError, ConvergenceError
 from ..physics.catenary import catenary
+from .multiseg import solve_multisegment
 from .system import MooringSystem
 
 
@@ -41,7 +43,9 @@ class Statics6Result:
 
 
 def mooring_load6(ms: MooringSystem, q) -> np.ndarray:
-    """Force (3) and moment (3) of all lines on the vessel about its reference point."""
+    """Force [N] (3) and moment [N m] (3) of all lines on the vessel about its reference
+    point, earth axes, at state ``q`` (m, rad). Multi-segment lines are solved by
+    :func:`moorsim.lines.multiseg.solve_multisegment`, the others by :func:`catenary`."""
     a = ms.arrays()
     q = np.asarray(q, float)
     rot = rotation(*q[3:])
@@ -53,10 +57,32 @@ def mooring_load6(ms: MooringSystem, q) -> np.ndarray:
     d = pos[:, :2] - a["anchor"][:, :2]
     xf = np.hypot(d[:, 0], d[:, 1])
     u = d / np.maximum(xf, 1e-300)[:, None]
-    cat = catenary(xf, pos[:, 2] - a["anchor"][:, 2], a["L"], a["ea"], a["w"], a["cb"],
-                   names=a["names"])
-    f = np.column_stack([-cat.HF * u[:, 0], -cat.HF * u[:, 1], -cat.VF])
+    hf, vf = _fairlead_forces(ms, xf, pos[:, 2])
+    f = np.column_stack([-hf * u[:, 0], -hf * u[:, 1], -vf])
     return np.concatenate([f.sum(axis=0), np.cross(arm, f).sum(axis=0)])
+
+
+def _fairlead_forces(ms: MooringSystem, xf: np.ndarray,
+                     z_fair: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Horizontal (along anchor -> fairlead) and vertical (up) fairlead tensions HF, VF [N]
+    of every line, at horizontal anchor-fairlead distances ``xf`` [m] and fairlead heights
+    ``z_fair`` [m] (earth). Single-segment lines: one vectorised :func:`catenary` call;
+    multi-segment lines: :func:`solve_multisegment`, as in :mod:`moorsim.lines.system`."""
+    a = ms.arrays()
+    hf, vf = np.empty(xf.size), np.empty(xf.size)
+    single = ~a["multi"]
+    if single.any():
+        cat = catenary(xf[single], z_fair[single] - a["anchor"][single, 2], a["L"][single],
+                       a["ea"][single], a["w"][single], a["cb"][single],
+                       names=a["names"][single])
+        hf[single], vf[single] = cat.HF, cat.VF
+    for i in np.flatnonzero(a["multi"]):
+        line = ms.lines[i]
+        sol = solve_multisegment(line.segments, line.connectors, float(xf[i]),
+                                 line.anchor[2], float(z_fair[i]), ms.depth, line.friction,
+                                 ms.rho, ms.g, name=line.name)
+        hf[i], vf[i] = sol.HF, sol.VF
+    return hf, vf
 
 
 def solve_statics6(ms: MooringSystem, hydrostatic: np.ndarray, external=None,

@@ -13,115 +13,15 @@ The state is ``q = (x, y, psi)`` plus ``theta`` with a free turret.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import CaseError, ConvergenceError
+from ..errors import ConvergenceError
+from ..model.lines import MooringLine, MooringSystem
 from ..physics.catenary import CatenaryResult, catenary
 from . import loads_kernel
-from .linetypes import LineType
-from .multiseg import Connector, Segment, multisegment_stiffness, solve_multisegment
-
-
-@dataclass(frozen=True)
-class MooringLine:
-    """One line: type, unstretched length [m], earth anchor (x, y, z) [m], fairlead
-    (x, y, z) [m] on the hull (body axes) or on the turret (turret axes), seabed friction.
-
-    A multi-segment line gives ``segments`` (anchor to fairlead) and the ``connectors``
-    between them; ``line_type`` is then its first segment's type and ``length`` the total.
-    """
-
-    name: str
-    line_type: LineType
-    length: float
-    anchor: tuple[float, float, float]
-    fairlead: tuple[float, float, float]
-    friction: float = 0.0
-    segments: tuple[Segment, ...] | None = None
-    connectors: tuple[Connector, ...] = ()
-
-    @classmethod
-    def multisegment(cls, name, segments, connectors, anchor, fairlead, friction=0.0):
-        """A line of several segments joined by connectors (clumps, buoys)."""
-        segs = tuple(segments)
-        return cls(name, segs[0].line_type, sum(sg.length for sg in segs), tuple(anchor),
-                   tuple(fairlead), friction, segs, tuple(connectors))
-
-
-@dataclass(frozen=True)
-class Turret:
-    """Turret at body ``position`` (x, y) [m]; free to rotate unless ``locked``."""
-
-    position: tuple[float, float]
-    locked: bool = False
-
-
-@dataclass(frozen=True)
-class MooringSystem:
-    """Lines on one vessel in water of ``depth`` [m], optionally through a turret."""
-
-    depth: float
-    lines: tuple[MooringLine, ...]
-    turret: Turret | None = None
-    rho: float = 1025.0
-    g: float = 9.80665
-    _arrays: dict = field(default_factory=dict, compare=False, repr=False)
-
-    def __post_init__(self) -> None:
-        if not self.depth > 0:
-            raise CaseError(f"mooring: depth = {self.depth!r} m must be > 0")
-        for ln in self.lines:
-            if not ln.length > 0:
-                raise CaseError(f"line {ln.name!r}: length = {ln.length!r} m must be > 0")
-            if ln.anchor[2] < -self.depth - 1e-9:
-                raise CaseError(f"line {ln.name!r}: anchor z = {float(ln.anchor[2])!r} m is below "
-                                f"the seabed (depth {self.depth} m)")
-        a = self._arrays
-        a["anchor"] = np.array([ln.anchor for ln in self.lines], float)
-        a["fair"] = np.array([ln.fairlead for ln in self.lines], float)
-        a["L"] = np.array([ln.length for ln in self.lines])
-        a["ea"] = np.array([ln.line_type.ea for ln in self.lines])
-        a["w"] = np.array([ln.line_type.weight_in_water(self.rho, self.g) for ln in self.lines])
-        a["mbl"] = np.array([ln.line_type.mbl for ln in self.lines])
-        height = a["anchor"][:, 2] + self.depth
-        a["cb"] = np.where(height <= 1e-9, [ln.friction for ln in self.lines], -height)
-        a["names"] = np.array([ln.name for ln in self.lines])
-        a["multi"] = np.array([ln.segments is not None for ln in self.lines], bool)
-        single = ~a["multi"]
-        a["single"] = {k: np.ascontiguousarray(a[k][single]) for k in
-                       ("anchor", "fair", "L", "ea", "w", "cb")}  # the compiled kernel's input
-        a["mbl"] = np.array([min(sg.line_type.mbl for sg in ln.segments) if ln.segments
-                             else ln.line_type.mbl for ln in self.lines])
-        self._check_reach()
-
-    def _check_reach(self) -> None:
-        """A line that cannot reach its fairlead (vessel at the origin, heading 0) even
-        stretched to its breaking load is an input error."""
-        a = self._arrays
-        centre = np.zeros(2) if self.turret is None else np.asarray(self.turret.position)
-        fair = a["fair"].copy()
-        fair[:, :2] += centre
-        chord = np.linalg.norm(fair - a["anchor"], axis=1)
-        reach = np.array([sum(sg.length * (1 + sg.line_type.mbl / sg.line_type.ea)
-                              for sg in ln.segments) if ln.segments else
-                          ln.length * (1 + ln.line_type.mbl / ln.line_type.ea)
-                          for ln in self.lines])
-        for name, c, r in zip(a["names"], chord, reach, strict=True):
-            if c > r:
-                raise CaseError(f"line {str(name)!r}: too short: the anchor is {c:.2f} m from its "
-                                f"fairlead, but the line reaches only {r:.2f} m stretched to "
-                                "its breaking load; lengthen it or move the anchor")
-
-    @property
-    def n_dof(self) -> int:
-        """3 (x, y, psi), or 4 with a free turret (theta)."""
-        return 4 if self.turret is not None and not self.turret.locked else 3
-
-    def arrays(self) -> dict:
-        """Per-line arrays: anchors, fairleads, L, EA, w, MBL, cb, names."""
-        return self._arrays
+from .multiseg import multisegment_stiffness, solve_multisegment
 
 
 @dataclass(frozen=True)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from .hull import HullInertia
 from .monomial import Monomial
 
 
@@ -20,30 +21,29 @@ class ForceExpansion:
 
 @dataclass(frozen=True)
 class ManoeuvringModel:
-    """Rigid-body inertia, added masses and hydrodynamic expansions, all SI.
+    """Hull inertia and hydrodynamic expansions of the manoeuvring model, all SI.
 
-    Added-mass derivatives follow the manoeuvring sign convention (usually negative):
-    the mass matrix is ``[[m - X_udot, 0, 0], [0, m - Y_vdot, -Y_rdot],
-    [0, -N_vdot, Izz - N_rdot]]``. ``X``, ``Y`` [N] and ``N`` [N m] are functions of the
-    velocities relative to the water; ``propeller_*`` hold the propeller-dependent terms
-    (index 0 of the seed paper) so that a propeller can be switched off as a whole.
+    ``inertia`` holds mass, yaw inertia and added masses (positive; in the manoeuvring
+    sign convention ``a11 = -X_udot``, ``a22 = -Y_vdot``, ``a26 = -Y_rdot``,
+    ``a62 = -N_vdot``, ``a66 = -N_rdot``). ``X``, ``Y`` [N] and ``N`` [N m] are functions
+    of the velocities relative to the water; ``propeller_*`` hold the propeller-dependent
+    terms (index 0 of the seed paper) so that a propeller can be switched off as a whole.
     The rigid-body terms ``+m v r`` (surge) and ``-m u r`` (sway) are added by the system;
     a model that already contains them in ``X_vr`` states ``X_vr = -m``.
     """
 
-    mass_kg: float
-    yaw_inertia_kgm2: float
-    X_udot: float = 0.0
-    Y_vdot: float = 0.0
-    Y_rdot: float = 0.0
-    N_vdot: float = 0.0
-    N_rdot: float = 0.0
+    inertia: HullInertia
     X: ForceExpansion = field(default_factory=ForceExpansion)
     Y: ForceExpansion = field(default_factory=ForceExpansion)
     N: ForceExpansion = field(default_factory=ForceExpansion)
     propeller_X: ForceExpansion = field(default_factory=ForceExpansion)
     propeller_Y: ForceExpansion = field(default_factory=ForceExpansion)
     propeller_N: ForceExpansion = field(default_factory=ForceExpansion)
+
+    @property
+    def mass_kg(self) -> float:
+        """Rigid-body mass [kg]."""
+        return self.inertia.mass_kg
 
 
 @dataclass(frozen=True)

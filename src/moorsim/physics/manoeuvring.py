@@ -50,9 +50,4 @@ def hydrodynamic_forces(model: ManoeuvringModel, u, v, r, d, propeller: bool = T
 
 def mass_matrix(model: ManoeuvringModel) -> np.ndarray:
     """3x3 generalised mass matrix of (u, v, r) including added masses [kg, kg m, kg m^2]."""
-    m = model.mass_kg
-    return np.array([
-        [m - model.X_udot, 0.0, 0.0],
-        [0.0, m - model.Y_vdot, -model.Y_rdot],
-        [0.0, -model.N_vdot, model.yaw_inertia_kgm2 - model.N_rdot],
-    ])
+    return model.inertia.mass()

@@ -30,21 +30,33 @@ def _finish(fig, out: Path, suffix: str) -> Path:
     return path
 
 
+def _series(ds: xr.Dataset) -> list[tuple[str, str]]:
+    """What a simulation plot shows: offset and distance over L, heading, tension."""
+    rows = [("y_L", "offset y/L"), ("x_L", "distance x/L"), ("psi", "heading psi [rad]")]
+    if "tension_nd" in ds:
+        rows.append(("tension_nd", "tension T/(rho/2 L^2 Uc^2)"))
+    elif "fairlead_tension" in ds:
+        rows.append(("fairlead_tension", "fairlead tension [N]"))
+    return [r for r in rows if r[0] in ds]
+
+
 def plot_simulation(ds: xr.Dataset, out: Path) -> list[Path]:
-    """Offset y/L, distance x/L, drift angle psi and tension against nondimensional time,
-    and the x-y trajectory with the equilibria (when stored), as the paper's Figs. 2-12."""
+    """Offset y/L, distance x/L, heading psi and tension against nondimensional time
+    (the SPM paper's Figs. 2-12; every line's tension for a catenary mooring), and the
+    x-y trajectory with the equilibria (when stored)."""
     plt = _pyplot()
     t = ds.time_nd.values
     title = f"{ds.attrs.get('case', '')}: {ds.attrs.get('verdict_message', '')}"
-    fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
-    series = [("y_L", "offset y/L"), ("x_L", "distance x/L"), ("psi", "drift angle psi [rad]"),
-              ("tension_nd", "tension T/(rho/2 L^2 Uc^2)")]
-    for ax, (name, label) in zip(axes, series, strict=True):
-        ax.plot(t, ds[name].values, lw=0.8)
+    series = _series(ds)
+    fig, axes = plt.subplots(len(series), 1, figsize=(8, 9), sharex=True)
+    for ax, (name, label) in zip(np.atleast_1d(axes), series, strict=True):
+        values = ds[name].values
+        for row in np.atleast_2d(values):
+            ax.plot(t, row, lw=0.8)
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    axes[-1].set_xlabel("dimensionless time t Uc/L")
-    axes[0].set_title(title, fontsize=9)
+    np.atleast_1d(axes)[-1].set_xlabel("dimensionless time t / time scale")
+    np.atleast_1d(axes)[0].set_title(title, fontsize=9)
     first = _finish(fig, out, "_timeseries")
     fig, ax = plt.subplots(figsize=(6, 5))
     ax.plot(ds.x_L.values, ds.y_L.values, lw=0.7)
@@ -121,26 +133,6 @@ def plot_statics(ds: xr.Dataset, out: Path) -> list[Path]:
     return [_finish(fig, out, "_lines")]
 
 
-def plot_moored(ds: xr.Dataset, out: Path) -> list[Path]:
-    """Surge, sway, yaw and line tensions of a moored-vessel simulation."""
-    plt = _pyplot()
-    fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
-    t = ds.time.values
-    for ax, (name, label) in zip(axes[:3], (("x", "x [m]"), ("y", "y [m]"),
-                                            ("psi", "heading [rad]")), strict=True):
-        ax.plot(t, ds[name].values, lw=0.8)
-        ax.set_ylabel(label)
-    for i, name in enumerate(ds.line.values):
-        axes[3].plot(t, ds.fairlead_tension.values[:, i] / 1e3, lw=0.8, label=str(name))
-    axes[3].set_ylabel("fairlead tension [kN]")
-    axes[3].legend(fontsize=7)
-    axes[3].set_xlabel("time [s]")
-    for ax in axes:
-        ax.grid(alpha=0.3)
-    axes[0].set_title(f"{ds.attrs.get('case', '')}: moored-vessel motions", fontsize=9)
-    return [_finish(fig, out, "_timeseries")]
-
-
 def plot_continuation(ds: xr.Dataset, out: Path) -> list[Path]:
     """Bifurcation diagram: heading against the parameter, stable solid, unstable dashed,
     folds, branch points and Hopf points marked."""
@@ -214,6 +206,15 @@ def _draw_loci(ax, ds: xr.Dataset) -> None:
         ax.legend(fontsize=7, loc="best")
 
 
+def plot_chart(ds: xr.Dataset, out: Path) -> list[Path]:
+    """A chart: its regions where the system defines them, else the numbers of
+    equilibria."""
+    labels = np.asarray(ds.region.values) if "region" in ds else np.array([""])
+    if any(str(x).rstrip("?") for x in labels.ravel()):
+        return plot_regions(ds, out)
+    return plot_spm_chart(ds, out)
+
+
 def plot_regions(ds: xr.Dataset, out: Path) -> list[Path]:
     """Region chart over two case fields, each cell labelled by its dynamics, with the
     bifurcation loci where traced."""
@@ -264,28 +265,17 @@ def plot_spm_chart(ds: xr.Dataset, out: Path) -> list[Path]:
 
 
 def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
-    """Plot a result dataset by its kind (``analysis`` attribute); returns the PNG paths."""
+    """Plot a result dataset by its analysis (``analysis`` attribute); the PNG paths."""
     kind = ds.attrs.get("analysis")
-    if kind == "simulate":
-        return plot_simulation(ds, Path(out))
-    if kind in ("stability", "equilibria"):
-        return plot_stability(ds, Path(out))
-    if kind == "statics":
-        return plot_statics(ds, Path(out))
-    if kind == "simulate-mooring":
-        return plot_moored(ds, Path(out))
-    if kind == "continuation":
-        return plot_continuation(ds, Path(out))
-    if kind == "regions":
-        return plot_regions(ds, Path(out))
-    if kind == "cycle-continuation":
-        return plot_cycles(ds, Path(out))
+    plotters = {"simulate": plot_simulation, "stability": plot_stability,
+                "equilibria": plot_stability, "statics": plot_statics,
+                "continuation": plot_continuation, "chart": plot_chart,
+                "regions": plot_regions, "cycle-continuation": plot_cycles}
     if kind == "hydro":
         from .hydro import plot_hydro
 
         return plot_hydro(ds, Path(out))
-    if kind == "chart-spm":
-        return plot_spm_chart(ds, Path(out))
-    raise ResultFileError(f"cannot plot a dataset of analysis {kind!r}; "
-                          "plottable: simulate, stability, equilibria, statics, simulate-mooring, "
-                          "continuation, cycle-continuation, regions, chart-spm, hydro")
+    if kind not in plotters:
+        raise ResultFileError(f"cannot plot a dataset of analysis {kind!r}; plottable: "
+                              f"{', '.join([*plotters, 'hydro'])}")
+    return plotters[kind](ds, Path(out))

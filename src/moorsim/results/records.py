@@ -1,4 +1,4 @@
-"""Plain records (for JSON and tables) from result datasets."""
+"""Plain records (for JSON and tables) from equilibrium and stability datasets."""
 
 from __future__ import annotations
 
@@ -10,20 +10,25 @@ def _pairs(re: np.ndarray, im: np.ndarray) -> list[list[float]]:
     return [[float(a), float(b)] for a, b in zip(re, im, strict=True)]
 
 
+def _scalars(e: xr.Dataset) -> dict:
+    """Every per-equilibrium number of the dataset (states and outputs) by name."""
+    return {name: float(e[name]) for name in e.data_vars
+            if e[name].ndim == 0 and np.issubdtype(e[name].dtype, np.number)
+            and not name.startswith(("stable", "unstable_count"))}
+
+
 def equilibrium_records(ds: xr.Dataset) -> list[dict]:
-    """One dict per equilibrium: nondimensional and SI position, line, tension and, for a
-    stability dataset, eigenvalues and classification."""
+    """One dict per equilibrium: its index and label, every state and output (SI, names
+    as in the dataset, plus ``psi_deg``) and, for a stability dataset, eigenvalues,
+    periods and classification."""
     out = []
     for k in ds.equilibrium.values:
         e = ds.sel(equilibrium=k)
-        rec = {
-            "index": int(k),
-            "x_L": float(e.x_L), "y_L": float(e.y_L), "psi_rad": float(e.psi),
-            "line_length_L": float(e.line_length_L), "tension_nd": float(e.tension_nd),
-            "x_m": float(e.x), "y_m": float(e.y), "psi_deg": float(np.degrees(e.psi)),
-            "line_length_m": float(e.line_length), "tension_N": float(e.tension),
-            "line_angle_rad": float(e.line_angle), "u_mps": float(e.u), "v_mps": float(e.v),
-        }
+        rec = {"index": int(k), "label": str(e.label.values) if "label" in ds else str(k),
+               **_scalars(e), "psi_deg": float(np.degrees(e.psi))}
+        for name in ds.data_vars:  # per-line outputs as lists
+            if e[name].ndim == 1 and "mode" not in e[name].dims and "state" not in e[name].dims:
+                rec[name] = [float(v) for v in e[name].values]
         if "eigenvalue_real" in ds:
             rec.update(
                 eigenvalues_nd=_pairs(e.eigenvalue_nd_real.values, e.eigenvalue_nd_imag.values),

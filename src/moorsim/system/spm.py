@@ -24,13 +24,13 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..conventions import SPM_STATES
-from ..errors import CaseError
+from ..conventions import SPM_STATES, wrap_angle
 from ..model.case import SPMCase
 from ..physics import hawser as hawser_law
 from ..physics.loads import drift_load, wind_load
 from ..physics.manoeuvring import hydrodynamic_forces, mass_matrix
-from .jacobian import complex_step_jacobian, finite_difference_jacobian
+from ..results.names import VARIABLES
+from .base import BaseSystem, Guess, Output
 
 
 @dataclass(frozen=True)
@@ -45,7 +45,7 @@ class LineState:
     omega_rad: np.ndarray
 
 
-class SPMSystem:
+class SPMSystem(BaseSystem):
     """A vessel on one elastic hawser to a fixed terminal: ``rhs``, ``residual``,
     ``jacobian`` with labelled states and named parameters."""
 
@@ -53,6 +53,8 @@ class SPMSystem:
 
     def __init__(self, case: SPMCase) -> None:
         self.case = case
+        self.name = case.name
+        self._fast = {}
         vessel = case.vessel
         self.length_m = vessel.length_m
         self._model = vessel.manoeuvring
@@ -75,21 +77,6 @@ class SPMSystem:
             names += ["drift_force", "drift_direction"]
             values += [c.drift.force_N, c.drift.direction_rad]
         return tuple(names), np.array(values, dtype=float)
-
-    def params(self, p=None) -> dict[str, float]:
-        """Parameter values by name: defaults from the case, updated by ``p`` (a mapping of
-        names to values, or an array in the order of ``param_names``)."""
-        values = dict(zip(self.param_names, self.p0, strict=True))
-        if p is None:
-            return values
-        if isinstance(p, dict):
-            unknown = set(p) - set(values)
-            if unknown:
-                raise CaseError(f"unknown system parameter(s) {sorted(unknown)}; "
-                                f"allowed: {', '.join(self.param_names)}")
-            values.update(p)
-            return values
-        return dict(zip(self.param_names, np.asarray(p), strict=True))
 
     # -- kinematics and loads ---------------------------------------------------------
     def current_body(self, psi, pv: dict[str, float]):
@@ -166,25 +153,7 @@ class SPMSystem:
         ydot = s * u + c * v + pv["current_speed"] * np.sin(beta)
         return np.stack([xdot, ydot, r + 0.0 * xdot, acc[0], acc[1], acc[2]])
 
-    def residual(self, x, p=None):
-        """Equilibrium residual: the state derivative, zero at an equilibrium."""
-        return self.rhs(0.0, x, p)
-
-    def jacobian(self, x, p=None, method: str = "complex-step") -> np.ndarray:
-        """6x6 Jacobian d rhs / d y at ``x`` [1/s and mixed units].
-
-        ``method``: ``complex-step`` (exact to rounding) or ``central`` differences.
-        """
-        def f(z):
-            return self.rhs(0.0, z, p)
-
-        if method == "complex-step":
-            return complex_step_jacobian(f, np.asarray(x, dtype=float))
-        if method == "central":
-            return finite_difference_jacobian(f, np.asarray(x, dtype=float), self.state_scales())
-        raise CaseError(f"jacobian method {method!r} unknown; allowed: complex-step, central")
-
-    def state_scales(self) -> np.ndarray:
+    def state_scales(self, p=None) -> np.ndarray:
         """Characteristic magnitude of each state (L, L, 1, Uc, Uc, Uc/L)."""
         big_l = self.length_m
         uc = max(float(self.p0[0]), 1e-3)
@@ -219,6 +188,94 @@ class SPMSystem:
         cg = fair - np.array([c * self._rf[0] - s * self._rf[1], s * self._rf[0] + c * self._rf[1]])
         u, v = self.rest_velocities(psi, p)
         return np.array([cg[0], cg[1], psi, float(u), float(v), 0.0]), outward
+
+
+    # -- hooks of the System interface ------------------------------------------------
+    def time_scale(self, p=None) -> float:
+        """L / Uc [s], the time scale of the seed paper's nondimensional results."""
+        return self.length_m / self.params(p)["current_speed"]
+
+    def rest_state(self, position, p=None) -> np.ndarray:
+        """State at rest over ground at ``position`` = (x, y, psi)."""
+        u, v = (float(a) for a in self.rest_velocities(position[2], p))
+        return np.array([position[0], position[1], position[2], u, v, 0.0])
+
+    def equilibrium_guesses(self, p=None) -> list[Guess]:
+        """The exact equilibria of the heading scan (:mod:`moorsim.system.spm_scan`),
+        flagged ``rejected`` where the hawser would lead through the hull."""
+        from .spm_scan import heading_roots
+
+        out = []
+        for psi in heading_roots(self, p):
+            x, outward = self.state_at_heading(psi, p)
+            out.append(Guess(x, rejected="" if outward else "hawser through the hull"))
+        return out
+
+    def newton_options(self, p=None) -> dict:
+        """Newton polish of the scan's roots: 20 steps at most, converged at a residual
+        1e-12 of its scale or steps at rounding, accepted up to 1e-6."""
+        scales = self.state_scales(p)
+        return {"scales": scales, "tol": 1e-13, "max_iter": 20,
+                "weights": scales / self.length_m, "res_tol": 1e-12 * scales.max(),
+                "accept_tol": 1e-6}
+
+    def order_equilibria(self, states, p=None):
+        """As the paper: by distance of the heading from head-to-current, + before -."""
+        align = self.params(p)["current_direction"] + np.pi
+
+        def key(x: np.ndarray) -> tuple[float, float]:
+            d = float(wrap_angle(x[2] - align))
+            return (round(abs(d), 9), -d)
+        return sorted(states, key=key)
+
+    def outputs(self, y, p=None) -> dict[str, Output]:
+        """Hawser length, tension, angles and strain, and the seed paper's
+        nondimensional values (lengths / L, tension / (rho/2 L^2 Uc^2))."""
+        pv = self.params(p)
+        y = np.real(np.asarray(y, float))
+        line = self.line(y, p)
+        big_l = self.length_m
+        tscale = 0.5 * self.case.water_density_kgpm3 * big_l**2 * pv["current_speed"] ** 2
+        return {name: Output(values, *VARIABLES[name]) for name, values in (
+            ("line_length", line.length_m), ("tension", line.tension_N),
+            ("line_angle", line.gamma_rad), ("line_angle_body", line.omega_rad),
+            ("strain", line.length_m / pv["working_length"] - 1.0),
+            ("x_L", y[0] / big_l), ("y_L", y[1] / big_l),
+            ("line_length_L", line.length_m / big_l), ("tension_nd", line.tension_N / tscale))}
+
+    def events(self, p=None, tension_limit_N: float | None = None, **options) -> list:
+        """Slack hawser and (given here, in the case, or as the hawser's breaking
+        strength) the tension limit [N]."""
+        lw = self.params(p)["working_length"]
+        sim = self.case.simulation
+        limit = (tension_limit_N or sim.tension_limit_N
+                 or hawser_law.breaking_strength(self.case.hawser))
+
+        def slack(t, y):
+            return float(np.real(self.line(y, p).length_m)) - lw
+
+        def tension_limit(t, y):
+            return float(np.real(self.line(y, p).tension_N)) - limit
+
+        return [slack] + ([tension_limit] if limit is not None else [])
+
+    def utilisation_warnings(self, states, p=None) -> list[str]:
+        """A warning for each equilibrium whose tension exceeds the breaking strength."""
+        sb = hawser_law.breaking_strength(self.case.hawser)
+        out = []
+        for k, x in enumerate(states, start=1):
+            ten = float(np.real(self.line(x, p).tension_N))
+            if sb is not None and ten > sb:
+                out.append(f"equilibrium {k}: hawser tension {ten:.4g} N exceeds the breaking "
+                           f"strength {sb:.4g} N (utilisation {ten / sb:.2f})")
+        return out
+
+    def result_attrs(self, p=None) -> dict:
+        """Scales of the nondimensional results."""
+        pv = self.params(p)
+        return {"length_m": self.length_m, "current_speed_mps": pv["current_speed"],
+                "time_scale_s": self.time_scale(p)}
+
 
 
 @lru_cache(maxsize=32)

@@ -12,10 +12,10 @@ import xarray as xr
 from pydantic import ValidationError
 
 from ..errors import CaseError
-from ..io import casefile
-from ..io.hydro_schema import HydroCaseSpec
+from ..hydro.pipeline import derive
 from ..results.provenance import provenance
-from .pipeline import derive
+from . import casefile
+from .hydro_schema import HydroCaseSpec
 
 
 def load_spec(source: str, overrides: list[str] | None = None) -> HydroCaseSpec:
@@ -40,7 +40,7 @@ def frequencies(spec: HydroCaseSpec) -> np.ndarray:
 
 def hull_mesh(spec: HydroCaseSpec, source: str, omega_max: float):
     """The immersed hull mesh of the case."""
-    from . import hulls
+    from ..hydro import hulls
 
     h, depth = spec.hull, spec.water_depth_m or math.inf
     common = dict(panel_size=h.panel_size_m, omega_max=omega_max, water_depth=depth,
@@ -61,7 +61,7 @@ def add_drift(ds: xr.Dataset, spec: HydroCaseSpec, mesh, omega: np.ndarray,
     ``inertia_matrix`` of :func:`moorsim.hydro.drift.mean_drift` (open water only)."""
     if spec.quay is not None:  # refused by the schema too
         raise CaseError("inertia (far-field mean drift) needs open water: not with quay")
-    from .drift import mean_drift
+    from ..hydro.drift import mean_drift
 
     drift = mean_drift(mesh, omega, beta, radii_of_gyration=spec.inertia.radii_of_gyration_m,
                        mass=spec.inertia.mass_kg, **kw)
@@ -88,11 +88,11 @@ def run_case(source: str, overrides: list[str] | None = None,
               reference_point=spec.rotation_center_m, center_of_mass=spec.center_of_mass_m,
               lid=True if spec.hull.lid else None, cache_dir=cache_dir, progress=progress)
     if spec.quay is None:
-        from .panel import solve
+        from ..hydro.panel import solve
 
         ds = solve(mesh, omega, beta, **kw)
     else:
-        from .quay import solve_quay
+        from ..hydro.quay import solve_quay
 
         ds = solve_quay(mesh, omega, beta, wall_distance=spec.quay.distance_m,
                         side=spec.quay.side, **kw)
@@ -102,3 +102,24 @@ def run_case(source: str, overrides: list[str] | None = None,
         ds = add_drift(ds, spec, mesh, omega, beta, kw)
     ds.attrs.update(provenance("hydro", spec.name, casefile.case_hash(spec)))
     return ds, spec.name
+
+
+def database_from(source: str, overrides: list[str] | None = None,
+                  cache_dir: str | Path | None = None, t_max: float | None = None,
+                  progress=None) -> tuple[xr.Dataset, str]:
+    """A hydrodynamic database and its name from a hydro case (bundled name or YAML: the
+    panel method) or imported files (WAMIT output, a Capytaine NetCDF), with the
+    time-domain products derived (K to ``t_max`` [s] for imported data, default 60 s)."""
+    from .registry import case_kind
+
+    try:
+        is_case = Path(source).suffix in (".yaml", ".yml") or case_kind(source) == "hydro"
+    except CaseError:
+        is_case = False
+    if is_case:
+        return run_case(source, overrides, cache_dir, progress)
+    if overrides:
+        raise CaseError("--set applies to hydro cases, not to imported files")
+    from ..hydro.pipeline import from_source
+
+    return derive(from_source(source), t_max or 60.0), Path(source).stem

@@ -10,8 +10,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ..errors import CaseError
-from ..lines.linetypes import LineType
-from ..lines.system import MooringLine, MooringSystem, Turret
+from ..model.lines import LineType, MooringLine, MooringSystem, Turret
 from ..physics import catenary_kernel as kernel
 from ..physics.catenary import catenary
 
@@ -50,7 +49,8 @@ def anchor_distance(depth_m: float, fair_z_m: float, length_m: float, line: Line
 
 def spread_legs(depth_m: float, angles_rad, length_m: float, line: LineType,
                 pretension_N: float, turret_x_m: float, radius_m: float, fair_z_m: float,
-                rho: float = 1025.0, g: float = 9.80665) -> MooringSystem:
+                rho: float = 1025.0, g: float = 9.80665, turret_inertia_kgm2=None,
+                turret_damping_Nmsprad: float = 0.0) -> MooringSystem:
     """Legs at bearings ``angles_rad`` (from the bow, counter-clockwise) from a free turret
     at ``turret_x_m`` ahead of the CG, fairleads on a circle of ``radius_m`` at
     ``fair_z_m``, for the vessel at the origin heading +x."""
@@ -61,4 +61,5 @@ def spread_legs(depth_m: float, angles_rad, length_m: float, line: LineType,
         fair = (radius_m * c, radius_m * s, fair_z_m)
         anchor = (turret_x_m + (radius_m + xf) * c, (radius_m + xf) * s, -depth_m)
         lines.append(MooringLine(f"leg{i + 1}", line, length_m, anchor, fair))
-    return MooringSystem(depth_m, tuple(lines), Turret((turret_x_m, 0.0)), rho, g)
+    turret = Turret((turret_x_m, 0.0), False, turret_inertia_kgm2, turret_damping_Nmsprad)
+    return MooringSystem(depth_m, tuple(lines), turret, rho, g)

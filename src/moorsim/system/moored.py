@@ -1,0 +1,286 @@
+"""A vessel on catenary lines (spread mooring, locked or free turret) as a System.
+
+State ``(x, y, psi[, theta], u, v, r[, r_T])``: CG position [m] and heading [rad] in earth
+axes, with a free turret its angle theta [rad] (earth); velocities relative to the water
+in body axes [m/s], yaw rate [rad/s], with a free turret its yaw rate r_T [rad/s]. For a
+uniform steady current the rigid-body equations hold in relative velocities (see
+:mod:`moorsim.system.spm`):
+
+    M [du, dv, dr] = [X + m v r, Y - m u r, N + tau (r_T - r)] + lines + steady + wind
+    I_T dr_T = M_lines about the turret axis - tau (r_T - r)           (free turret)
+
+``M`` is the hull's rigid-body plus added mass (:class:`moorsim.model.hull.HullInertia`),
+(X, Y, N) the hull load model on the relative velocity (a large-drift current model, or
+linear damping), ``tau`` the bearing damping (Garza-Rios & Bernitsas 1997, eq. 11). The
+line loads and their analytic Jacobian come from the compiled line engine
+(:func:`moorsim.lines.system.line_loads`); quasi-static line drag (optional) from
+:mod:`moorsim.lines.drag`. Only the rigid-body Coriolis terms are added here; added-mass
+Coriolis (Munk) terms belong to the hull load model.
+
+Parameters: current_speed [m/s], current_direction [rad, towards], turret_x [m ahead of
+the CG] (turret moorings), wind_speed [m/s], wind_direction [rad, towards], steady_fx,
+steady_fy [N, earth] and steady_mz [N m] (the case's summed steady load).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from ..errors import CaseError, Unsupported
+from ..lines.system import line_loads
+from ..model.moored import MooredCase
+from .base import BaseSystem, Guess, Output
+
+
+class MooredSystem(BaseSystem):
+    """``rhs``/``residual``/``jacobian`` of a vessel on catenary lines."""
+
+    def __init__(self, case: MooredCase) -> None:
+        self.case = case
+        self.name = case.name
+        ms = case.mooring
+        self._free = ms.turret is not None and not ms.turret.locked
+        self._npos = 4 if self._free else 3
+        self.state_names = (("x", "y", "psi", "theta", "u", "v", "r", "r_T") if self._free
+                            else ("x", "y", "psi", "u", "v", "r"))
+        names = ["current_speed", "current_direction"]
+        values = [case.current_speed_mps, case.current_direction_rad]
+        if ms.turret is not None:
+            names.append("turret_x")
+            values.append(ms.turret.position[0])
+        names += ["wind_speed", "wind_direction", "steady_fx", "steady_fy", "steady_mz"]
+        values += [case.wind_speed_mps, case.wind_direction_rad, *case.steady_load]
+        self.param_names, self.p0 = tuple(names), np.array(values, float)
+        self.length_m = case.length_m
+        self._fast = {}
+        if case.hull is not None:
+            self._m = case.hull.mass_kg
+            self._minv = np.linalg.inv(case.hull.mass())
+        if self._free and ms.turret.inertia_kgm2 is None and case.hull is not None:
+            raise CaseError(f"case {case.name!r}: a free turret needs turret.inertia_kgm2 "
+                            "(and damping_Nmsprad) for dynamics")
+
+    # -- loads --------------------------------------------------------------------------
+    def _lines(self, y, pv):
+        ms = self.case.mooring
+        tpos = None if ms.turret is None else (pv["turret_x"], ms.turret.position[1])
+        return line_loads(ms, np.real(y[:self._npos]), turret_position=tpos)
+
+    def mooring_loads(self, y, p=None):
+        """The lines' loads (:class:`moorsim.lines.system.LineLoads`) at state ``y``."""
+        return self._lines(np.asarray(y, float), self.params(p))
+
+    def _require_hull(self) -> None:
+        if self.case.hull is None:
+            raise CaseError(f"case {self.case.name!r}: dynamics (stability, simulate, "
+                            "continue) need a 'hull' block (mass_kg, yaw_inertia_kgm2, "
+                            "added masses, damping)")
+
+    # -- the one signature --------------------------------------------------------------
+    def rhs(self, t, y, p=None):
+        """Time derivative of the state (the shape of ``y``); autonomous."""
+        self._require_hull()
+        pv = self.params(p)
+        y = np.asarray(y)
+        loads = self._lines(y, pv)
+        extra = self._drag(loads, np.real(y), pv) if self.case.line_drag else np.zeros(4)
+        return self._core(y, pv, loads.total, extra)
+
+    def _core(self, y, pv, lines, extra):
+        """Right-hand side from line loads ``lines`` = (Fx, Fy earth, Mz about the CG[, M
+        about the turret axis]) and ``extra`` (body X, Y, N and turret moment of line
+        drag); complex-step safe in ``y`` and ``lines``."""
+        n = self._npos
+        psi = y[2]
+        u, v, r = y[n], y[n + 1], y[n + 2]
+        c, s = np.cos(psi), np.sin(psi)
+        rel = pv["current_direction"] - psi
+        cu, cv = pv["current_speed"] * np.cos(rel), pv["current_speed"] * np.sin(rel)
+        model = self.case.hull_loads
+        fx, fy, mz = model.loads(-u, -v, r) if model is not None else (0.0, 0.0, 0.0)
+        ex, ey = lines[0] + pv["steady_fx"], lines[1] + pv["steady_fy"]
+        bx, by = c * ex + s * ey + extra[0], -s * ex + c * ey + extra[1]
+        if self.case.wind_model is not None and pv["wind_speed"] != 0.0:
+            wx, wy, wn = self.case.wind_model.loads(pv["wind_speed"], pv["wind_direction"],
+                                                    psi)
+            fx, fy, mz = fx + wx, fy + wy, mz + wn
+        moment = mz + lines[2] + extra[2] + pv["steady_mz"]
+        rates = [r]
+        if self._free:
+            turret = self.case.mooring.turret
+            tau = turret.damping_Nmsprad * (y[7] - r)
+            moment = moment + tau
+            rates = [r, y[7]]
+        force = np.stack(np.broadcast_arrays(fx + bx + self._m * v * r,
+                                             fy + by - self._m * u * r, moment))
+        acc = np.tensordot(self._minv, force, axes=1)
+        out = [c * (u + cu) - s * (v + cv), s * (u + cu) + c * (v + cv), *rates,
+               acc[0], acc[1], acc[2]]
+        if self._free:
+            out.append((lines[3] + extra[3] - tau) / turret.inertia_kgm2)
+        return np.stack(np.broadcast_arrays(*out))
+
+    def _drag(self, loads, y, pv) -> np.ndarray:
+        """Line drag: body force and moment on the hull [N, N m] and (free turret) the
+        moment about the turret axis [N m]."""
+        from ..lines.drag import system_drag, turret_drag
+
+        n = self._npos
+        psi = y[2]
+        c, s = np.cos(psi), np.sin(psi)
+        u, v, r = y[n], y[n + 1], y[n + 2]
+        if self._free:
+            return np.asarray(turret_drag(self.case.mooring, loads, y[:4], (u, v, r, y[7]),
+                                          pv["turret_x"]))
+        ground = (c * u - s * v, s * u + c * v, r)  # through the water, earth axes
+        f = system_drag(self.case.mooring, loads, y[:3], ground)
+        return np.array([c * f[0] + s * f[1], -s * f[0] + c * f[1], f[2], 0.0])
+
+    def state_scales(self, p=None) -> np.ndarray:
+        """(L, L, 1[, 1], U, U, U/L[, U/L]) with U the current speed (at least 0.1 m/s)."""
+        big_l = self.length_m
+        uc = max(float(self.params(p)["current_speed"]), 0.1 if self._uncurrented() else 1e-3)
+        pos = [big_l, big_l, 1.0] + ([1.0] if self._free else [])
+        vel = [uc, uc, uc / big_l] + ([uc / big_l] if self._free else [])
+        return np.array(pos + vel)
+
+    def _uncurrented(self) -> bool:
+        return self.case.current_speed_mps == 0.0
+
+    def jacobian(self, x, p=None, method: str = "exact") -> np.ndarray:
+        """Exact to rounding: complex step through the hull, current and wind terms and
+        the line engine's analytic Jacobian (chain rule); central differences with line
+        drag on, or when asked (``method='central'``)."""
+        x = np.asarray(x, float)
+        if self.case.line_drag or method == "central":
+            return super().jacobian(x, p, "central")
+        self._require_hull()
+        pv = self.params(p)
+        loads = self._lines(x, pv)
+        n, k = x.size, self._npos
+        h = 1e-30  # one batched complex-step call: n state columns, then k line loads
+        steps = np.concatenate([h * self.state_scales(p), np.full(k, h)])
+        ys = np.repeat(x[:, None], n + k, axis=1).astype(complex)
+        ls = np.repeat(np.asarray(loads.total, float)[:, None], n + k, axis=1).astype(complex)
+        ys[np.arange(n), np.arange(n)] += 1j * steps[:n]
+        ls[np.arange(k), n + np.arange(k)] += 1j * h
+        cols = np.imag(self._core(ys, pv, ls, np.zeros((4, 1)))) / steps[None, :]
+        jac = cols[:, :n]
+        jac[:, :k] += cols[:, n:] @ loads.jacobian
+        return jac
+
+    # -- hooks --------------------------------------------------------------------------
+    def time_scale(self, p=None) -> float:
+        """L / Uc with a current, else 1 s."""
+        uc = float(self.params(p)["current_speed"])
+        return self.length_m / uc if uc > 0 else 1.0
+
+    def output_step(self, p=None) -> float:
+        """1/20 of L/Uc in current, else 1 s."""
+        return self.time_scale(p) / 20.0 if not self._uncurrented() else 1.0
+
+    def integrator(self) -> str:
+        """LSODA with a free turret (its bearing mode is fast and damped), else DOP853."""
+        return "LSODA" if self._free else "DOP853"
+
+    def rest_state(self, position, p=None) -> np.ndarray:
+        """State at rest over ground at ``position`` = (x, y, psi[, theta])."""
+        pv = self.params(p)
+        y = np.zeros(len(self.state_names))
+        y[:len(position)] = position
+        rel = pv["current_direction"] - y[2]
+        k = self._npos
+        y[k], y[k + 1] = -pv["current_speed"] * np.cos(rel), -pv["current_speed"] * np.sin(rel)
+        return y
+
+    def newton_options(self, p=None) -> dict:
+        """Minimum-norm Newton steps (a symmetric branch stays symmetric), scaled step
+        below 1e-10; with no current a line search (a slack line makes J singular)."""
+        opts = {"scales": self.state_scales(p), "tol": 1e-10, "max_iter": 60,
+                "minimum_norm": True}
+        if self._uncurrented():
+            opts.update(line_search=True, minimum_norm=False, max_iter=100)
+        return opts
+
+    def equilibrium_guesses(self, p=None) -> list[Guess]:
+        """With a current and a free turret: A, heading into the current, then B and B'
+        from A turned by +-0.3 rad (optional). Otherwise the statics start: the origin,
+        a free turret turned into the steady load."""
+        from ..numerics.newton import newton
+
+        pv = self.params(p)
+        heading = pv["current_direction"] - np.pi
+        if not self._free or self._uncurrented():
+            return [Guess(self.rest_state(self._statics_start(pv), p))]
+        a = newton(lambda z: self.residual(z, p), lambda z: self.jacobian(z, p),
+                   self.rest_state([0.0, 0.0, heading, heading], p),
+                   what="turret equilibrium A", **self.newton_options(p)).x
+        return [Guess(a, label="A")] + [
+            Guess(self.rest_state([a[0], a[1], a[2] + d, a[3]], p), required=False)
+            for d in (0.3, -0.3)]
+
+    def _statics_start(self, pv) -> np.ndarray:
+        q = np.zeros(self._npos)
+        ext = np.array([pv["steady_fx"], pv["steady_fy"]])
+        turret = self.case.mooring.turret
+        if turret is not None and np.hypot(*ext) > 0:
+            q[2] = np.arctan2(-ext[1], -ext[0]) - np.arctan2(turret.position[1],
+                                                            turret.position[0])
+            if self._free:
+                q[3] = q[2]
+        return q
+
+    def equilibrium_labels(self, states, p=None) -> list[str]:
+        """A, B, B' for a turret in current (the aligned one first), else numbers."""
+        if self._free and not self._uncurrented():
+            return ["A", "B", "B'"][:len(states)]
+        return super().equilibrium_labels(states, p)
+
+    def region(self, states, p=None) -> str:
+        """Region I-V of Garza-Rios & Bernitsas (1997) for a turret in current."""
+        if not (self._free and not self._uncurrented()) or not states:
+            return ""
+        from .regions import classify_equilibria
+
+        return classify_equilibria(self, states, p)[0]
+
+    def outputs(self, y, p=None) -> dict[str, Output]:
+        """Fairlead tension of every line [N] (dim ``line``), the largest and its
+        utilisation, and the positions over the hull length."""
+        y = np.real(np.asarray(y, float))
+        flat = y.reshape(y.shape[0], -1)
+        a = self.case.mooring.arrays()
+        pv = self.params(p)
+        ten = np.array([self._lines(flat[:, k], pv).catenary.fairlead_tension
+                        for k in range(flat.shape[1])]).T
+        ten = ten.reshape((ten.shape[0],) + y.shape[1:])
+        util = np.max(ten / a["mbl"].reshape((-1,) + (1,) * (ten.ndim - 1)), axis=0)
+        return {"fairlead_tension": Output(ten, "N", "fairlead tension of each line", "line"),
+                "tension": Output(ten.max(axis=0), "N", "largest fairlead tension"),
+                "utilisation": Output(util, "1", "largest fairlead tension / MBL"),
+                "x_L": Output(y[0] / self.length_m, "1", "x over the length scale"),
+                "y_L": Output(y[1] / self.length_m, "1", "y over the length scale")}
+
+    def output_coords(self) -> dict[str, list[str]]:
+        """Coordinates of the outputs' extra dimensions."""
+        return {"line": [str(n) for n in self.case.mooring.arrays()["names"]]}
+
+    def result_attrs(self, p=None) -> dict:
+        """Scales of the nondimensional results."""
+        pv = self.params(p)
+        return {"length_m": self.length_m, "current_speed_mps": pv["current_speed"],
+                "time_scale_s": self.time_scale(p)}
+
+    def with_line_drag(self) -> MooredSystem:
+        """The same system with quasi-static line drag on."""
+        new = MooredSystem(dataclasses.replace(self.case, line_drag=True))
+        new.rebuilder, new._fast = self.rebuilder, dict(self._fast)
+        return new._set_fast(self._fast) if self._fast else new
+
+    def check_dynamics(self) -> None:
+        """Unsupported unless the case can move in time (hull, turret inertia)."""
+        self._require_hull()
+        if self._free and self.case.mooring.turret.inertia_kgm2 is None:  # pragma: no cover
+            raise Unsupported("a free turret needs its inertia for dynamics")
