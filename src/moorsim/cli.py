@@ -80,23 +80,26 @@ def cases(show: Annotated[str | None, typer.Option(help="print this case as YAML
     out.print(table)
 
 
-def _columns(ds) -> list[str]:
-    """Table columns of an equilibria dataset: positions and the main outputs."""
-    wanted = ["x", "y", "psi", "theta", "tension", "line_length_L", "tension_nd",
+def _columns(ds) -> list[tuple[str, str]]:
+    """Table columns of an equilibria dataset: positions and the main outputs, as
+    (variable, record key)."""
+    from .results.records import _key
+
+    wanted = ["x_L", "y_L", "psi", "theta", "line_length_L", "tension_nd", "tension",
               "utilisation"]
-    return [c for c in wanted if c in ds]
+    return [(c, _key(c, ds[c].attrs.get("units", ""))) for c in wanted if c in ds]
 
 
 def _equilibria_table(ds, title: str, with_stability: bool) -> Table:
     table = Table(title=title)
     cols = _columns(ds)
-    for col in ("#", "", *(f"{c} [{ds[c].attrs.get('units', '')}]" for c in cols)):
+    for col in ("#", "", *(f"{c} [{ds[c].attrs.get('units', '')}]" for c, _ in cols)):
         table.add_column(escape(col), justify="right")
     if with_stability:
         for col in ("type", "unstable", "eigenvalues (nondimensional)"):
             table.add_column(col, justify="right" if col == "unstable" else "left")
     for rec in equilibrium_records(ds):
-        row = [str(rec["index"]), rec["label"], *(f"{rec[c]:.6g}" for c in cols)]
+        row = [str(rec["index"]), rec["label"], *(f"{rec[k]:.6g}" for _, k in cols)]
         if with_stability:
             lam = ", ".join(f"{a:.4f}{b:+.4f}i" if b else f"{a:.4f}"
                             for a, b in rec["eigenvalues_nd"] if b >= 0)
@@ -205,7 +208,8 @@ def simulate(case: CaseArg, set_: SetOpt = None,
                                        checkpoint=ckpt, case_hash=loaded.case_hash,
                                        method=method), system.name)
     write_dataset(ds, path)
-    out.print(f"[bold]{system.name}[/]: {ds.attrs['verdict_message']}")
+    out.print(f"[bold]{system.name}[/]{' (line drag on)' if drag else ''}: "
+              f"{ds.attrs['verdict_message']}")
     out.print(f"wrote {path}")
     if plot:
         from .plot import plot_dataset

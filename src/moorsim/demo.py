@@ -40,7 +40,7 @@ def _stability_table(rows: list[tuple[str, dict]]) -> Table:
         table.add_column(col, justify="right" if col not in ("case", "type") else "left")
     for name, r in rows:
         table.add_row(name.removeprefix("bernitsas1986-"), str(r["index"]), f"{r['x_L']:.4f}",
-                      f"{r['y_L']:.4f}", f"{r['psi']:.4f}", f"{r['line_length_L']:.4f}",
+                      f"{r['y_L']:.4f}", f"{r['psi_rad']:.4f}", f"{r['line_length_L']:.4f}",
                       f"{r['tension_nd']:.5f}", r["type"], r["unstable_behaviour"])
     return table
 
@@ -134,7 +134,7 @@ def _summary(out_dir: Path, rows, lines, moor_lines, dyn_lines) -> None:
             "## Critical points and stability", "",
             "| case | # | x/L | y/L | psi [rad] | l/L | T' | type | unstable modes |",
             "|---|---|---|---|---|---|---|---|---|"]
-    text += [f"| {n} | {r['index']} | {r['x_L']:.4f} | {r['y_L']:.4f} | {r['psi']:.4f} | "
+    text += [f"| {n} | {r['index']} | {r['x_L']:.4f} | {r['y_L']:.4f} | {r['psi_rad']:.4f} | "
              f"{r['line_length_L']:.4f} | {r['tension_nd']:.5f} | {r['type']} | "
              f"{r['unstable_behaviour']} |" for n, r in rows]
     text += ["", "## Simulations", "", "| case | moorsim verdict | paper | plots |",

@@ -105,8 +105,8 @@ def test_a_line_that_would_break_is_reported():
 
 
 @pytest.mark.parametrize("args,fragment", [
-    (("lines", "bernitsas1986-spm1"), "single point mooring case"),
-    (("stability", "spread3-chain-200m"), "is a mooring case"),
+    (("lines", "bernitsas1986-spm1"), "has no catenary lines"),
+    (("stability", "wang2007-spm-buoy-line"), "need a 'hull' block"),
     (("lines", "spread3-chain-200m", "--set", "lines.0.lenght_m=3"), "no field 'lenght_m'"),
     (("lines", "spread3-chain-200m", "--set", "lines.7.length_m=3"), "index 7 is out of range"),
     (("lines", "spread3-chain-200m", "--set", "lines.0.length_m=-3"), "greater than 0"),
@@ -134,8 +134,10 @@ def test_simulate_a_mooring_case_with_drag(tmp_path):
               "--drag", "-o", str(out))
     assert res.returncode == 0, res.stderr
     assert "drag on" in res.stdout and out.exists()
+    ds = read_dataset(out)
+    assert ds.attrs["analysis"] == "simulate" and ds.fairlead_tension.dims == ("line", "time")
     bad = run("simulate", "spread3-chain-200m", "--initial", "x_m=5")
-    assert bad.returncode == 2 and "dx_m, dy_m, dpsi_deg" in bad.stderr
+    assert bad.returncode == 2 and "give x_m and y_m" in bad.stderr  # x_m without y_m
 
 
 def test_continue_draws_the_bifurcation_diagram(tmp_path):
@@ -187,8 +189,8 @@ def test_stability_of_a_turret_case():
     assert res.returncode == 0, res.stderr
     doc = json.loads(res.stdout)
     assert doc["region"] == "V"
-    assert [e["name"] for e in doc["equilibria"]] == ["A", "B", "B'"]
-    assert doc["equilibria"][1]["state"][2] == pytest.approx(-doc["equilibria"][2]["state"][2])
+    assert [e["label"] for e in doc["equilibria"]] == ["A", "B", "B'"]
+    assert doc["equilibria"][1]["psi_rad"] == pytest.approx(-doc["equilibria"][2]["psi_rad"])
 
 
 def test_continue_with_limit_cycles(tmp_path):

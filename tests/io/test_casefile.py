@@ -20,11 +20,11 @@ def test_all_bundled_cases_validate():
 
     for name in names:
         if casefile.case_kind(name) == "mooring":
-            mooring, _ = api.load_mooring(name)
-            assert len(mooring.system.lines) >= 1
+            mooring = api.load(name).case
+            assert len(mooring.mooring.lines) >= 1
             continue
         if casefile.case_kind(name) == "turret":
-            assert len(api.load_turret(name).case.mooring.lines) >= 1
+            assert len(api.load(name).case.mooring.lines) >= 1
             continue
         if casefile.case_kind(name) == "hydro":
             from moorsim.io.hydro_case import load_spec

@@ -29,22 +29,22 @@ def test_read_oc3_hywind_v1_file():
 @pytest.mark.parametrize("case", ["spread3-chain-200m", "turret4-chain-200m",
                                   "wang2007-spm-buoy-line"])
 def test_round_trip_through_moordyn(case, tmp_path):
-    mooring, _ = api.load_mooring(case)
-    path = write_moordyn(mooring.system, tmp_path / "lines.dat", title=case)
+    mooring = api.load(case).case
+    path = write_moordyn(mooring.mooring, tmp_path / "lines.dat", title=case)
     back = read_moordyn(path)
-    if mooring.system.turret is None:
-        assert back.lines == mooring.system.lines  # names, types, segments, buoys
-    assert back.depth == mooring.system.depth and back.g == mooring.system.g
+    if mooring.mooring.turret is None:
+        assert back.lines == mooring.mooring.lines  # names, types, segments, buoys
+    assert back.depth == mooring.mooring.depth and back.g == mooring.mooring.g
     again = read_moordyn(write_moordyn(back, tmp_path / "again.dat"))
     assert again.lines == back.lines
 
 
 def test_moordyn_file_through_the_cli_reader(tmp_path):
-    mooring, _ = api.load_mooring(str(OC3))
-    assert mooring.name == OC3.stem and len(mooring.system.lines) == 3
+    mooring = api.load(str(OC3)).case
+    assert mooring.name == OC3.stem and len(mooring.mooring.lines) == 3
     q = np.zeros(3)
     # symmetric, to the rounding of the file's coordinates
-    assert np.allclose(line_loads(mooring.system, q).total[:2], 0.0, atol=200.0)
+    assert np.allclose(line_loads(mooring.mooring, q).total[:2], 0.0, atol=200.0)
 
 
 def test_bad_moordyn_files(tmp_path):

@@ -8,10 +8,17 @@ import pytest
 from scipy.integrate import quad
 
 from moorsim import api
-from moorsim.analysis.spm_continuation import case_continuation
+from moorsim.analysis.branches import continuation
+from moorsim.numerics.newton import newton
 from moorsim.physics.current_models import CrossFlowStripModel, hoerner_cd, strip_integrals
 
 L = 259.4
+
+
+def _equilibrium(s, q0, p=None) -> np.ndarray:
+    """Equilibrium near the rest state at position q0 = (x, y, psi, theta)."""
+    return newton(lambda z: s.residual(z, p), lambda z: s.jacobian(z, p),
+                  s.rest_state(np.asarray(q0, float), p), **s.newton_options(p)).x
 
 
 @pytest.mark.parametrize("v, r", [(0.5, 1e-3), (0.1, 3e-3), (-0.2, 0.01), (0.3, 0.0),
@@ -55,10 +62,11 @@ DERIV = ["current_model.model=derivatives", "current_model.wetted_area_m2=null",
     (DERIV, 0.1268 / 0.3686),  # N_v/Y_v of the given derivatives
 ])
 def test_drop_in_models_give_their_static_turret_limit(sets, limit):
-    loaded = api.load_turret("garzarios1997-fpso", sets)
-    a = loaded.system.equilibrium([0.0, 0.0, 0.0, 0.0])
+    loaded = api.load("garzarios1997-fpso", sets)
+    a = _equilibrium(loaded.system, [0.0, 0.0, 0.0, 0.0])
     assert np.max(np.abs(loaded.system.residual(a))) < 1e-9
-    ds = case_continuation("garzarios1997-fpso", "turret.x_L", (0.25, 0.45), sets, 0.02)
+    ds = continuation(loaded.system, "turret.x_L", (0.25, 0.45), 0.02,
+                      case_hash=loaded.case_hash)
     kinds = list(ds.special_kind.values)
     assert "branch point" in kinds
     assert ds.special_mu.values[kinds.index("branch point")] == pytest.approx(limit, abs=1e-5)

@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 from moorsim import api
-from moorsim.analysis.equilibria import GRID, equilibria
+from moorsim.analysis.equilibria import equilibria
+from moorsim.system.spm_scan import GRID
 
 _VESSEL = api.load("bernitsas1986-spm3").case.vessel
 XP = _VESSEL.fairlead_x_m / _VESSEL.length_m  # 0.505 (Table 3) as rounded in the case file

@@ -6,10 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from moorsim.analysis.bifurcation_loci import bialternate, case_loci, trace, trace_pitchfork
-from moorsim.analysis.fpso_loci import hopf_test
-from moorsim.analysis.regions import case_region_grid
-from moorsim.system.garzarios1997 import CURRENT
+from moorsim import api
+from moorsim.analysis.bifurcation_loci import bialternate, loci, trace, trace_pitchfork
+from moorsim.analysis.chart import chart_grid
+from moorsim.io.presets import CURRENT, hopf_test
 
 
 def test_bialternate_eigenvalues_are_pair_sums():
@@ -39,10 +39,12 @@ class _Member:
 
 
 class _Family:
+    """(a, b) -> the member system: the family callable the loci use."""
+
     def __init__(self, field):
         self.field = field
 
-    def system(self, values):
+    def __call__(self, values):
         a, b = values
         return _Member(*self.field(a, b))
 
@@ -90,8 +92,8 @@ def test_pitchfork_locus_of_the_normal_form():
 
 @pytest.fixture(scope="module")
 def fpso_loci():
-    return case_loci("garzarios1997-fpso", ("turret.x_L", "depth_m"),
-                     ((0.30, 0.50), (400.0, 2000.0)))
+    return loci(api.load("garzarios1997-fpso").system, ("turret.x_L", "depth_m"),
+                ((0.30, 0.50), (400.0, 2000.0)))
 
 
 def test_fpso_pitchfork_locus_is_the_closed_form_static_limit(fpso_loci):
@@ -119,7 +121,7 @@ def test_fpso_hopf_locus_of_the_aligned_equilibrium(fpso_loci):
 
 def test_fpso_loci_bound_every_region_change_of_the_grid(fpso_loci):
     xs, hs = np.linspace(0.30, 0.50, 11), np.linspace(400.0, 2000.0, 9)
-    grid = case_region_grid("garzarios1997-fpso", ("turret.x_L", "depth_m"), xs, hs)
+    grid = chart_grid(api.load("garzarios1997-fpso").system, ("turret.x_L", "depth_m"), xs, hs)
     lab = grid.region.values
     assert {str(r) for r in lab.ravel()} == {"I", "II", "III", "IV", "V"}
     curves = [(lc.points - [0.30, 400.0]) / [0.20, 1600.0] for lc in fpso_loci]

@@ -8,7 +8,7 @@ import pytest
 from moorsim import api
 from moorsim.analysis.continuation import Problem, continue_branch, switch_branch
 from moorsim.analysis.equilibria import find_equilibria
-from moorsim.analysis.spm_continuation import continuation
+from moorsim.analysis.branches import continuation
 
 
 def test_fold_normal_form_located():

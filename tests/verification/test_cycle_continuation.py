@@ -11,7 +11,7 @@ from moorsim.analysis.continuation import continue_branch
 from moorsim.analysis.cycles import continue_cycles, cycles_dataset, orbit_from_hopf
 from moorsim.analysis.equilibria import find_equilibria
 from moorsim.analysis.simulate import simulate
-from moorsim.analysis.spm_continuation import spm_problem
+from moorsim.analysis.branches import parameter_problem
 
 
 def _normal_form(sign: float):
@@ -152,7 +152,7 @@ def test_spm6_cycle_branch_from_the_hopf_point_matches_the_long_simulation():
     system, par = loaded.system, "current_speed"
     mu0 = system.params()[par]
     (x0,), _ = find_equilibria(system)
-    eq = continue_branch(spm_problem(system, par), x0, mu0, (0.8 * mu0, mu0), direction=-1)
+    eq = continue_branch(parameter_problem(system, par)[0], x0, mu0, (0.8 * mu0, mu0), direction=-1)
     (hp,) = [s for s in eq.special if s.kind == "hopf"]
     # measured: the equilibrium loses stability at Uc = 1.139624 m/s (2.215 kn)
     assert hp.mu == pytest.approx(1.139624, abs=1e-6)

@@ -42,13 +42,13 @@ def test_system_drag_damps_vessel_motion():
     from moorsim.lines.drag import system_drag
     from moorsim.lines.system import line_loads
 
-    mooring, _ = api.load_mooring("spread3-chain-200m")
+    mooring = api.load("spread3-chain-200m").case
     q = np.zeros(3)
-    loads = line_loads(mooring.system, q)
-    surge = system_drag(mooring.system, loads, q, (1.0, 0.0, 0.0))
+    loads = line_loads(mooring.mooring, q)
+    surge = system_drag(mooring.mooring, loads, q, (1.0, 0.0, 0.0))
     assert surge[0] < 0  # opposes the motion
-    assert np.allclose(system_drag(mooring.system, loads, q, (2.0, 0.0, 0.0)), 4 * surge)
-    yaw = system_drag(mooring.system, loads, q, (0.0, 0.0, 0.01))
+    assert np.allclose(system_drag(mooring.mooring, loads, q, (2.0, 0.0, 0.0)), 4 * surge)
+    yaw = system_drag(mooring.mooring, loads, q, (0.0, 0.0, 0.01))
     assert yaw[2] < 0
     # moving with the current: no relative velocity, no drag
-    assert np.allclose(system_drag(mooring.system, loads, q, (0.5, 0.2, 0.0), (0.5, 0.2)), 0)
+    assert np.allclose(system_drag(mooring.mooring, loads, q, (0.5, 0.2, 0.0), (0.5, 0.2)), 0)

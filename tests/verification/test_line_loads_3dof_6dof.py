@@ -19,7 +19,8 @@ import pytest
 from moorsim import api
 from moorsim.io import casefile
 from moorsim.lines.statics6 import mooring_load6
-from moorsim.lines.system import MooringSystem, Turret, line_loads
+from moorsim.lines.system import MooringSystem, line_loads
+from moorsim.model.lines import Turret
 
 CASES = sorted(n for n in casefile.bundled_cases() if casefile.case_kind(n) == "mooring")
 OFFSETS = [(0.0, 0.0), (3.0, -2.0), (-10.0, 5.0), (25.0, -15.0), (-40.0, 20.0)]  # m
@@ -78,7 +79,7 @@ def _six(ms: MooringSystem, x: float, y: float, psi: float):
 
 def _systems(name: str) -> list[MooringSystem]:
     """The case's system and, with a free turret, the same one with the turret locked."""
-    ms = api.load_mooring(name)[0].system
+    ms = api.load(name).case.mooring
     if ms.turret is None or ms.turret.locked:
         return [ms]
     locked = MooringSystem(ms.depth, ms.lines, Turret(ms.turret.position, locked=True),
@@ -117,7 +118,7 @@ def test_3dof_and_6dof_stiffness_agree(name):
 def test_free_turret_moment_is_split_between_hull_and_turret():
     # Why the free turret's checks sum the psi and theta rows: total[2] alone is not the
     # locked moment (the lines' moment about the turret axis, total[3], is not zero here).
-    ms = api.load_mooring("turret4-chain-200m")[0].system
+    ms = api.load("turret4-chain-200m").case.mooring
     assert ms.n_dof == 4
     psi = np.radians(10.0)
     ll = line_loads(ms, [3.0, -2.0, psi, psi])

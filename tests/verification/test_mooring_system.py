@@ -7,7 +7,8 @@ import pytest
 
 from moorsim import CaseError
 from moorsim.lines.linetypes import line_type
-from moorsim.lines.system import MooringLine, MooringSystem, Turret, line_loads, solve_statics
+from moorsim.lines.system import MooringLine, MooringSystem, line_loads, solve_statics
+from moorsim.model.lines import Turret
 
 CHAIN = line_type("chain", 0.12)
 

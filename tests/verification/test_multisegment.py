@@ -10,8 +10,9 @@ import pytest
 
 from moorsim import api
 from moorsim.lines.linetypes import LineType, line_type
-from moorsim.lines.multiseg import Connector, Segment, solve_multisegment
+from moorsim.lines.multiseg import solve_multisegment
 from moorsim.lines.system import MooringLine, MooringSystem, line_loads
+from moorsim.model.lines import Connector, Segment
 
 REF = json.loads((Path(__file__).parents[1] / "regression" /
                   "peer_catenary_cases.json").read_text())["moorpy_multiseg"]
@@ -61,12 +62,12 @@ def test_multisegment_line_inside_a_system_matches_single_line():
 
 
 def test_wang2007_bundled_line():
-    mooring, _ = api.load_mooring("wang2007-spm-buoy-line")
-    (line,) = mooring.system.lines
+    mooring = api.load("wang2007-spm-buoy-line").case
+    (line,) = mooring.mooring.lines
     assert [s.length for s in line.segments] == [72.0, 90.0]
     assert line.connectors[0].net_weight(1025.0, 9.80665) == pytest.approx(
         (1500.0 - 1025.0 * 3.5) * 9.80665)
-    loads = line_loads(mooring.system, [5.62, 0.0, 0.0])
+    loads = line_loads(mooring.mooring, [5.62, 0.0, 0.0])
     # the assumed EA puts the case A fairlead tension of Wang et al. Table 3 (1288 kN) here
     assert np.hypot(*loads.catenary.HF[:1], loads.catenary.VF[0]) / 1e3 == pytest.approx(
         1288.2, abs=1.0)

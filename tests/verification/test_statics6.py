@@ -12,7 +12,7 @@ from moorsim.lines.system import solve_statics
 
 @pytest.fixture(scope="module")
 def spread():
-    mooring, _ = api.load_mooring("spread3-chain-200m")
+    mooring = api.load("spread3-chain-200m").case
     return mooring
 
 
@@ -25,8 +25,9 @@ def test_rotation_is_proper():
 
 def test_equilibrium_balances_loads_and_sinks_by_the_vertical_pull(spread):
     c = np.diag([0.0, 0.0, 1025 * 9.80665 * 5000, 2e9, 5e10, 0.0])
-    ext = np.array([spread.load[0], spread.load[1], 0.0, 0.0, 0.0, spread.load[2]])
-    res = solve_statics6(spread.system, c, ext)
+    fx, fy, mz = spread.steady_load
+    ext = np.array([fx, fy, 0.0, 0.0, 0.0, mz])
+    res = solve_statics6(spread.mooring, c, ext)
     total = res.mooring_load + ext - c @ res.q
     assert np.abs(total[:3]).max() < 1e-3 and np.abs(total[3:]).max() < 1.0
     assert res.q[2] == pytest.approx(res.mooring_load[2] / c[2, 2], rel=1e-9)
@@ -35,9 +36,10 @@ def test_equilibrium_balances_loads_and_sinks_by_the_vertical_pull(spread):
 
 def test_stiff_hydrostatics_recover_the_horizontal_solution(spread):
     c = np.diag([0.0, 0.0, 1e16, 1e18, 1e18, 0.0])
-    ext = np.array([spread.load[0], spread.load[1], 0.0, 0.0, 0.0, spread.load[2]])
-    six = solve_statics6(spread.system, c, ext)
-    three = solve_statics(spread.system, spread.load)
+    fx, fy, mz = spread.steady_load
+    ext = np.array([fx, fy, 0.0, 0.0, 0.0, mz])
+    six = solve_statics6(spread.mooring, c, ext)
+    three = solve_statics(spread.mooring, spread.steady_load)
     assert np.allclose(six.q[[0, 1, 5]], three.q, atol=1e-7)
     assert np.abs(six.q[2:5]).max() < 1e-9
 
@@ -46,16 +48,16 @@ def test_6dof_load_is_the_3dof_load_when_level(spread):
     from moorsim.lines.system import line_loads
 
     q = np.array([1.0, -2.0, 0.0, 0.0, 0.0, 0.05])
-    six = mooring_load6(spread.system, q)
-    three = line_loads(spread.system, q[[0, 1, 5]]).total
+    six = mooring_load6(spread.mooring, q)
+    three = line_loads(spread.mooring, q[[0, 1, 5]]).total
     assert np.allclose(six[[0, 1, 5]], three, rtol=1e-12, atol=1e-6)
 
 
 def test_bad_hydrostatics(spread):
     with pytest.raises(CaseError, match="must be 6x6"):
-        solve_statics6(spread.system, np.eye(3))
+        solve_statics6(spread.mooring, np.eye(3))
     with pytest.raises(CaseError, match="C33, C44 and C55 must be > 0"):
-        solve_statics6(spread.system, np.zeros((6, 6)))
+        solve_statics6(spread.mooring, np.zeros((6, 6)))
 
 
 def test_multisegment_line_equilibrium():
@@ -63,14 +65,15 @@ def test_multisegment_line_equilibrium():
     # hydrostatics (A_wp 12500 m^2, V 2e5 m^3, GM_T 5 m, GM_L 400 m). Newton converges;
     # the vertical pull of the line sinks and trims the hull a little, so the surge offset
     # is near the 3-DOF one (5.62 m) but not equal to it; with stiff hydrostatics it is.
-    mooring, _ = api.load_mooring("wang2007-spm-buoy-line")
+    mooring = api.load("wang2007-spm-buoy-line").case
     rg = 1025 * 9.80665
     c = np.diag([0.0, 0.0, rg * 12500, rg * 2e5 * 5, rg * 2e5 * 400, 0.0])
-    ext = np.array([mooring.load[0], mooring.load[1], 0.0, 0.0, 0.0, mooring.load[2]])
-    res = solve_statics6(mooring.system, c, ext)
+    fx, fy, mz = mooring.steady_load
+    ext = np.array([fx, fy, 0.0, 0.0, 0.0, mz])
+    res = solve_statics6(mooring.mooring, c, ext)
     total = res.mooring_load + ext - c @ res.q
     assert np.abs(total[:3]).max() < 1e-3 and np.abs(total[3:]).max() < 1.0
-    three = solve_statics(mooring.system, mooring.load)
+    three = solve_statics(mooring.mooring, mooring.steady_load)
     assert res.q[2] < 0 and res.q[0] == pytest.approx(three.q[0], abs=0.05)
-    stiff = solve_statics6(mooring.system, np.diag([0.0, 0.0, 1e16, 1e18, 1e18, 0.0]), ext)
+    stiff = solve_statics6(mooring.mooring, np.diag([0.0, 0.0, 1e16, 1e18, 1e18, 0.0]), ext)
     assert np.allclose(stiff.q[[0, 1, 5]], three.q, atol=1e-7)

@@ -6,17 +6,29 @@ import numpy as np
 import pytest
 
 from moorsim import api
-from moorsim.analysis.fpso_loci import hopf_test
-from moorsim.analysis.spm_continuation import case_continuation
+from moorsim.analysis.branches import continuation
 from moorsim.errors import CaseError
-from moorsim.system.garzarios1997 import CURRENT, fpso_case
-from moorsim.system.turret import TurretSystem
+from moorsim.io.presets import CURRENT, fpso_case, hopf_test
+from moorsim.numerics.newton import newton
+from moorsim.system.moored import MooredSystem
+
+
+def _equilibrium(s: MooredSystem, q0, p=None) -> np.ndarray:
+    """Equilibrium near the rest state at position q0 = (x, y, psi, theta)."""
+    return newton(lambda z: s.residual(z, p), lambda z: s.jacobian(z, p),
+                  s.rest_state(np.asarray(q0, float), p), **s.newton_options(p)).x
+
+
+def case_continuation(case, param, rng, overrides=None, step=0.01):
+    """Continuation of a bundled case in ``param`` (a parameter or case field)."""
+    loaded = api.load(case, overrides)
+    return continuation(loaded.system, param, rng, step, case_hash=loaded.case_hash)
 
 
 def test_case_file_builds_the_paper_fpso():
-    loaded = api.load_turret("garzarios1997-fpso")
-    ref = TurretSystem(fpso_case(1000.0, 1.0, 0.40))
-    a = ref.equilibrium([0.0, 0.0, 0.0, 0.0])
+    loaded = api.load("garzarios1997-fpso")
+    ref = MooredSystem(fpso_case(1000.0, 1.0, 0.40))
+    a = _equilibrium(ref, [0.0, 0.0, 0.0, 0.0])
     y = a + np.array([1.0, 2.0, 0.01, 0.02, 0.01, 0.02, 1e-4, 2e-4])
     np.testing.assert_allclose(loaded.system.rhs(0, y), ref.rhs(0, y), rtol=1e-12, atol=0)
 
@@ -24,13 +36,13 @@ def test_case_file_builds_the_paper_fpso():
 def test_pretension_as_a_multiple_of_the_resistance():
     speed = 2.0 * 1852 / 3600
     resistance = abs(float(CURRENT.loads(-speed, 0.0)[0]))
-    loaded = api.load_turret("garzarios1997-fpso", [
+    loaded = api.load("garzarios1997-fpso", [
         "legs.pretension.percent_mbl=null", "legs.pretension.resistance_multiple=3.0"])
-    a = loaded.system.equilibrium([0.0, 0.0, 0.0, 0.0])
+    a = _equilibrium(loaded.system, [0.0, 0.0, 0.0, 0.0])
     # at rest in no current each leg carries P_H; check through the anchor placement
     from moorsim.lines.system import line_loads
 
-    still = api.load_turret("garzarios1997-fpso", [
+    still = api.load("garzarios1997-fpso", [
         "legs.pretension.percent_mbl=null", "legs.pretension.resistance_multiple=3.0",
         "current.speed_kn=2.0"]).system
     hf = line_loads(still.case.mooring, (0.0, 0.0, 0.0, 0.0)).catenary.HF
@@ -85,15 +97,15 @@ WIND = ["wind.model=ocimf1977-loaded", "wind.speed_mps=20", "wind.frontal_area_m
 
 @pytest.mark.parametrize("model", ["ocimf1977-loaded", "blendermann1994"])
 def test_wind_weathervanes_the_fpso_between_current_and_wind(model):
-    calm = api.load_turret("garzarios1997-fpso").system
-    a0 = calm.equilibrium([0.0, 0.0, 0.0, 0.0])
-    head = api.load_turret("garzarios1997-fpso", WIND + [f"wind.model={model}"]).system
-    a1 = head.equilibrium([0.0, 0.0, 0.0, 0.0])
+    calm = api.load("garzarios1997-fpso").system
+    a0 = _equilibrium(calm, [0.0, 0.0, 0.0, 0.0])
+    head = api.load("garzarios1997-fpso", WIND + [f"wind.model={model}"]).system
+    a1 = _equilibrium(head, [0.0, 0.0, 0.0, 0.0])
     assert abs(a1[2]) < 1e-12 and a1[0] < a0[0] - 50.0  # head wind: aligned, pushed aft
     # wind blowing towards 150 deg comes from -30 deg: the bow turns towards it, part way
-    oblique = api.load_turret("garzarios1997-fpso", WIND + [f"wind.model={model}",
+    oblique = api.load("garzarios1997-fpso", WIND + [f"wind.model={model}",
                                                             "wind.direction_deg=150"])
-    a2 = oblique.system.equilibrium([0.0, 0.0, 0.0, 0.0])
+    a2 = _equilibrium(oblique.system, [0.0, 0.0, 0.0, 0.0])
     assert -np.radians(30.0) < a2[2] < -np.radians(2.0)
     assert np.max(np.abs(oblique.system.residual(a2))) < 1e-9
 
@@ -102,8 +114,8 @@ def test_line_drag_damps_the_slow_motion():
     # quasi-static leg drag (moorsim.lines.drag) adds damping: the least stable pair of A
     # moves left (region III point: A's pair unstable without drag)
     def least_stable(sets):
-        system = api.load_turret("garzarios1997-fpso", sets).system
-        a = system.equilibrium([0.0, 0.0, 0.0, 0.0])
+        system = api.load("garzarios1997-fpso", sets).system
+        a = _equilibrium(system, [0.0, 0.0, 0.0, 0.0])
         lam = np.linalg.eigvals(system.jacobian(a))
         return lam[np.argmax(lam.real)].real, a
 
@@ -117,7 +129,7 @@ def test_line_drag_damps_the_slow_motion():
 def test_sweep_over_turret_fields_records_the_regions(tmp_path):
     from moorsim.analysis.sweep import sweep
 
-    ds = sweep("garzarios1997-fpso", {"turret.x_L": np.array([0.32, 0.40]),
+    ds = sweep(api.load("garzarios1997-fpso").system, {"turret.x_L": np.array([0.32, 0.40]),
                                       "depth_m": np.array([400.0, 1000.0])},
                tmp_path / "s.nc")
     assert ds.message.values.tolist() == [["region II", "region II"],

@@ -6,11 +6,18 @@ import numpy as np
 import pytest
 
 from moorsim.analysis.continuation import Problem, continue_branch
-from moorsim.system.garzarios1997 import CURRENT, L, fpso_case
-from moorsim.system.turret import TurretSystem
+from moorsim.io.presets import CURRENT, L, fpso_case
+from moorsim.numerics.newton import newton
+from moorsim.system.moored import MooredSystem
 
 
-def _problem(system: TurretSystem) -> Problem:
+def _equilibrium(s: MooredSystem, q0, p=None) -> np.ndarray:
+    """Equilibrium near the rest state at position q0 = (x, y, psi, theta)."""
+    return newton(lambda z: s.residual(z, p), lambda z: s.jacobian(z, p),
+                  s.rest_state(np.asarray(q0, float), p), **s.newton_options(p)).x
+
+
+def _problem(system: MooredSystem) -> Problem:
     return Problem(lambda x, mu: system.residual(x, {"turret_x": mu}), 8,
                    fx=lambda x, mu: system.jacobian(x, {"turret_x": mu}),
                    x_scale=system.state_scales(), mu_scale=0.4 * L)
@@ -22,8 +29,8 @@ def test_static_stability_limit_by_continuation(depth, pretension):
     # position x_T/L = N_eps/Y_eps = (1/2 + 2.4 T/L)/(1 + 0.4 C_B B/T) = 0.3440, measured
     # from midship (= the CG here), whatever the depth and pretension (the paper's
     # statement; its own model put it at about 0.36).
-    system = TurretSystem(fpso_case(depth, pretension, 0.40))
-    a = system.equilibrium([0.0, 0.0, 0.0, 0.0])
+    system = MooredSystem(fpso_case(depth, pretension, 0.40))
+    a = _equilibrium(system, [0.0, 0.0, 0.0, 0.0])
     branch = continue_branch(_problem(system), a, 0.40 * L, (0.25 * L, 0.55 * L), step=0.02,
                              direction=-1)
     bps = [s for s in branch.special if s.kind == "branch point"]
@@ -36,8 +43,8 @@ def test_aligned_equilibrium_and_the_paper_fig6_point():
     # Fig. 6 of the paper: D_cc/L = 0.40, h = 1000 m, P_H1 lies in region III (A unstable
     # through a Hopf bifurcation, limit cycle about A); with the Leite model A has an
     # unstable complex pair there too, and no unstable real eigenvalue.
-    system = TurretSystem(fpso_case(1000.0, 1.0, 0.40))
-    a = system.equilibrium([0.0, 0.0, 0.0, 0.0])
+    system = MooredSystem(fpso_case(1000.0, 1.0, 0.40))
+    a = _equilibrium(system, [0.0, 0.0, 0.0, 0.0])
     assert abs(a[1]) < 1e-9 and abs(a[2]) < 1e-12  # symmetric: on the current axis
     lam = np.linalg.eigvals(system.jacobian(a))
     unstable = lam[lam.real > 0]

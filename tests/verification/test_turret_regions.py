@@ -10,10 +10,19 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from moorsim.analysis.regions import classify_point, region_grid
+from moorsim import api
+from moorsim.analysis.chart import chart_grid
+from moorsim.io.presets import classify_point
 
 XS = np.array([0.30, 0.34, 0.36, 0.40, 0.45, 0.50])
 HS = np.array([400.0, 1000.0, 2000.0])
+
+
+def region_grid(pretension, xs, hs):
+    """Regions of the bundled FPSO case over (turret.x_L, depth_m) at one pretension."""
+    system = api.load("garzarios1997-fpso",
+                      [f"legs.pretension.percent_mbl={float(pretension)!r}"]).system
+    return chart_grid(system, ("turret.x_L", "depth_m"), xs, hs)
 
 
 @pytest.fixture(scope="module")
@@ -38,7 +47,7 @@ def test_pretension_stabilises_deep_water(grids):
     # the paper: "stability in deep water can be achieved by increasing the pretension"
     counts = [int(np.sum(grids[ph].region.values == "III")) for ph in (1.0, 1.5, 2.0, 2.5)]
     assert counts == sorted(counts, reverse=True) and counts[-1] < counts[0]
-    assert grids[2.5].region.sel(turret_x_L=0.40, depth=1000.0).item() == "I"
+    assert grids[2.5].region.sel({"turret.x_L": 0.40, "depth_m": 1000.0}).item() == "I"
 
 
 def test_paper_example_points():

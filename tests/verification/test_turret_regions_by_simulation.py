@@ -5,22 +5,42 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from moorsim.analysis.regions import classify_point
 from moorsim.analysis.verdict import _cycle_stats
-from moorsim.system.garzarios1997 import fpso_case
-from moorsim.system.turret import TurretSystem, simulate_turret
+from moorsim.errors import SimulationError
+from moorsim.io.presets import classify_point, fpso_case
+from moorsim.numerics.integrate import integrate
+from moorsim.numerics.newton import newton
+from moorsim.system.moored import MooredSystem
 
 pytestmark = pytest.mark.slow
 
 
+def _equilibrium(s: MooredSystem, q0, p=None) -> np.ndarray:
+    """Equilibrium near the rest state at position q0 = (x, y, psi, theta)."""
+    return newton(lambda z: s.residual(z, p), lambda z: s.jacobian(z, p),
+                  s.rest_state(np.asarray(q0, float), p), **s.newton_options(p)).x
+
+
+def simulate_turret(system: MooredSystem, y0, t_end: float, n_out: int = 4000,
+                    rtol: float = 1e-7):
+    """Times and states (n_out, 8) from ``y0`` to ``t_end`` [s] (LSODA)."""
+    sol = integrate(system.rhs, (0.0, t_end), y0, "LSODA",
+                    t_eval=np.linspace(0.0, t_end, n_out), rtol=rtol,
+                    atol=1e-8 * system.state_scales())
+    if sol.status != 0 or not sol.finite:
+        raise SimulationError(f"turret simulation failed at t = {sol.t[-1]:.6g} s: "
+                              f"{sol.message}")
+    return sol.t, sol.y
+
+
 def _start(system, offset_y=5.0, heading=0.02):
-    a = system.equilibrium([0.0, 0.0, 0.0, 0.0])
+    a = _equilibrium(system, [0.0, 0.0, 0.0, 0.0])
     return a, a + np.array([0.0, offset_y, heading, 0.0, 0.0, 0.0, 0.0, 0.0])
 
 
 def test_region_I_returns_to_A():
     assert classify_point(400.0, 1.0, 0.40)[0] == "I"
-    system = TurretSystem(fpso_case(400.0, 1.0, 0.40))
+    system = MooredSystem(fpso_case(400.0, 1.0, 0.40))
     a, y0 = _start(system)
     _, y = simulate_turret(system, y0, 150_000.0)
     assert abs(y[-1, 1] - a[1]) < 0.05 * abs(y0[1] - a[1])
@@ -30,7 +50,7 @@ def test_region_I_returns_to_A():
 def test_region_II_settles_at_B_or_its_mirror():
     label, heading_b = classify_point(600.0, 1.0, 0.33)
     assert label == "II"
-    system = TurretSystem(fpso_case(600.0, 1.0, 0.33))
+    system = MooredSystem(fpso_case(600.0, 1.0, 0.33))
     _, y0 = _start(system, offset_y=0.5, heading=0.002)
     _, y = simulate_turret(system, y0, 200_000.0)
     assert abs(abs(y[-1, 2]) - abs(heading_b)) < 0.05 * abs(heading_b)
@@ -39,7 +59,7 @@ def test_region_II_settles_at_B_or_its_mirror():
 
 def test_region_III_grows_into_a_limit_cycle_about_A():
     assert classify_point(1000.0, 1.0, 0.40)[0] == "III"
-    system = TurretSystem(fpso_case(1000.0, 1.0, 0.40))
+    system = MooredSystem(fpso_case(1000.0, 1.0, 0.40))
     a, y0 = _start(system, offset_y=0.5, heading=0.001)
     t, y = simulate_turret(system, y0, 400_000.0, n_out=8000)
     tail = t > 250_000.0
@@ -74,9 +94,9 @@ def test_region_V_leaves_A_for_a_limit_cycle_about_B_or_its_mirror():
     # Well inside V: at 1600 m V spans D_cc/L ~0.305-0.333 (II aft, IV forward of it).
     label, heading_b = classify_point(1600.0, 1.0, 0.32)
     assert label == "V"
-    system = TurretSystem(fpso_case(1600.0, 1.0, 0.32))
+    system = MooredSystem(fpso_case(1600.0, 1.0, 0.32))
     a, y0 = _start(system, offset_y=0.5, heading=0.001)
-    b = system.equilibrium([a[0], a[1], 0.3, 0.0])
+    b = _equilibrium(system, [a[0], a[1], 0.3, 0.0])
     period_b = _unstable_period(system, b)  # 2127 s
     t, y = simulate_turret(system, y0, 700_000.0, n_out=14_000)
     # A statically unstable: the hull swings off to B' (measured: mean heading and sway
@@ -101,9 +121,9 @@ def test_region_V_leaves_A_for_a_limit_cycle_about_B_or_its_mirror():
 def test_region_IV_leaves_A_both_ways_into_large_motion():
     # Well inside IV: at 2000 m IV spans D_cc/L ~0.329-0.344 (V aft, III forward of it).
     assert classify_point(2000.0, 1.0, 0.335)[0] == "IV"
-    system = TurretSystem(fpso_case(2000.0, 1.0, 0.335))
+    system = MooredSystem(fpso_case(2000.0, 1.0, 0.335))
     a, y0 = _start(system, offset_y=0.5, heading=0.001)
-    b = system.equilibrium([a[0], a[1], 0.3, 0.0])
+    b = _equilibrium(system, [a[0], a[1], 0.3, 0.0])
     period_a = _unstable_period(system, a)  # 2210 s
     t, y = simulate_turret(system, y0, 220_000.0, n_out=4400)
     # Statically unstable: drifts off-axis towards B or B' (measured mean 0.90 y_B and

@@ -199,6 +199,8 @@ class InitialSpec(Strict):
     def _complete(self) -> InitialSpec:
         _one_of(self, ("psi_deg", "psi_rad"), required=False)
         absolute = (self.x_m, self.y_m)
+        if self.from_equilibrium is None and all(v is None for v in absolute):
+            object.__setattr__(self, "from_equilibrium", 1)  # offsets alone: from eq. 1
         if self.from_equilibrium is None and any(v is None for v in absolute):
             raise ValueError("give x_m and y_m (and psi_deg), or from_equilibrium")
         return self

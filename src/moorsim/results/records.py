@@ -10,16 +10,27 @@ def _pairs(re: np.ndarray, im: np.ndarray) -> list[list[float]]:
     return [[float(a), float(b)] for a, b in zip(re, im, strict=True)]
 
 
+SUFFIX = {"m": "_m", "rad": "_rad", "N": "_N", "m/s": "_mps", "rad/s": "_radps", "1": "",
+          "": "", "N m": "_Nm", "s": "_s"}
+
+
+def _key(name: str, units: str) -> str:
+    """Record key of a variable: its name with the unit suffix of the case files."""
+    return name + SUFFIX.get(units, "_" + units.replace("/", "p").replace(" ", ""))
+
+
 def _scalars(e: xr.Dataset) -> dict:
-    """Every per-equilibrium number of the dataset (states and outputs) by name."""
-    return {name: float(e[name]) for name in e.data_vars
+    """Every per-equilibrium number of the dataset (states and outputs), keyed by name
+    and unit (``x_m``, ``psi_rad``, ``tension_N``; nondimensional ones by name)."""
+    return {_key(name, e[name].attrs.get("units", "")): float(e[name])
+            for name in e.data_vars
             if e[name].ndim == 0 and np.issubdtype(e[name].dtype, np.number)
             and not name.startswith(("stable", "unstable_count"))}
 
 
 def equilibrium_records(ds: xr.Dataset) -> list[dict]:
-    """One dict per equilibrium: its index and label, every state and output (SI, names
-    as in the dataset, plus ``psi_deg``) and, for a stability dataset, eigenvalues,
+    """One dict per equilibrium: its index and label, every state and output (SI, keys
+    with unit suffixes, plus ``psi_deg``) and, for a stability dataset, eigenvalues,
     periods and classification."""
     out = []
     for k in ds.equilibrium.values:
@@ -28,7 +39,8 @@ def equilibrium_records(ds: xr.Dataset) -> list[dict]:
                **_scalars(e), "psi_deg": float(np.degrees(e.psi))}
         for name in ds.data_vars:  # per-line outputs as lists
             if e[name].ndim == 1 and "mode" not in e[name].dims and "state" not in e[name].dims:
-                rec[name] = [float(v) for v in e[name].values]
+                rec[_key(name, e[name].attrs.get("units", ""))] = [float(v) for v in
+                                                                   e[name].values]
         if "eigenvalue_real" in ds:
             rec.update(
                 eigenvalues_nd=_pairs(e.eigenvalue_nd_real.values, e.eigenvalue_nd_imag.values),

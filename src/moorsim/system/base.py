@@ -145,6 +145,7 @@ class BaseSystem:
             return float(self.params()[key])
         if self.rebuilder is None:
             raise CaseError(f"parameter {key!r} unknown; allowed: {', '.join(self.param_names)}")
+        self.rebuilder.check(key)
         alias = self.rebuilder.alias(key)
         if alias is not None and alias[0] in getattr(self, "_fast", {}):
             return float(self.params()[alias[0]] / alias[1])
