@@ -19,8 +19,9 @@ from pathlib import Path
 
 import numpy as np
 
-from moorsim.analysis.bifurcation_loci import case_loci
-from moorsim.analysis.regions import case_region_grid
+from moorsim import api
+from moorsim.analysis.bifurcation_loci import loci as trace_loci
+from moorsim.analysis.chart import chart_grid
 
 CASE = "garzarios1997-fpso"
 KEYS = ("turret.x_L", "depth_m")
@@ -63,14 +64,13 @@ def agreement(grid, loci, n: int) -> tuple[float, float, int]:
 
 
 def main(n: int, pretension: float) -> int:
-    sets = [f"legs.pretension.percent_mbl={pretension!r}"]
-    case_loci(CASE, KEYS, BOX, sets)  # warm the compiled kernels and imports
+    system = api.load(CASE, [f"legs.pretension.percent_mbl={pretension!r}"]).system
+    trace_loci(system, KEYS, BOX)  # warm the compiled kernels and imports
     t0 = time.perf_counter()
-    loci = case_loci(CASE, KEYS, BOX, sets)
+    loci = trace_loci(system, KEYS, BOX)
     t_cont = time.perf_counter() - t0
     t0 = time.perf_counter()
-    grid = case_region_grid(CASE, KEYS, np.linspace(*BOX[0], n), np.linspace(*BOX[1], n),
-                            sets)
+    grid = chart_grid(system, KEYS, np.linspace(*BOX[0], n), np.linspace(*BOX[1], n))
     t_grid = time.perf_counter() - t0
     worst_grid, worst_locus, changes = agreement(grid, loci, n)
     kinds = ", ".join(f"{lc.kind} ({len(lc.points)} points)" for lc in loci)
@@ -85,27 +85,33 @@ def main(n: int, pretension: float) -> int:
     return 0
 
 
-def sweep_throughput() -> None:
+def sweep_throughput(n: int = 10) -> None:
+    """Points per second of a sweep in-process and on 1 and 2 Dask workers (the workers
+    warmed by a first small sweep), and the parallel efficiency on 2."""
     from distributed import Client, LocalCluster
 
     from moorsim.analysis.sweep import sweep
 
-    params = {"current.speed_kn": np.linspace(1.0, 3.0, 6),
-              "vessel.fairlead_x_m": np.linspace(20.0, 35.0, 6)}
+    system = api.load("bernitsas1986-spm1").system
+    params = {"current.speed_kn": np.linspace(1.0, 3.0, n),
+              "vessel.fairlead_x_m": np.linspace(20.0, 35.0, n)}
+    warm = {"current.speed_kn": np.array([1.0, 2.0]), "vessel.fairlead_x_m": np.array([25.0])}
+    points = n * n
+    rates = {}
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        sweep("bernitsas1986-spm1", params, Path(tmp) / "local.nc")
-        t_local = time.perf_counter() - t0
+        sweep(system, params, Path(tmp) / "local.nc")
+        rates[0] = points / (time.perf_counter() - t0)
         for workers in (1, 2):
             with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                               dashboard_address=None) as cluster, Client(cluster) as client:
-                client.submit(sum, [1]).result()  # warm
+                sweep(system, warm, Path(tmp) / f"warm{workers}.nc", scheduler=client)
                 t0 = time.perf_counter()
-                sweep("bernitsas1986-spm1", params, Path(tmp) / f"dask{workers}.nc",
-                      scheduler=client)
-                dt = time.perf_counter() - t0
-            print(f"sweep 36 points on {workers} Dask worker(s): {36 / dt:.1f} points/s "
-                  f"(in-process: {36 / t_local:.1f} points/s)")
+                sweep(system, params, Path(tmp) / f"dask{workers}.nc", scheduler=client)
+                rates[workers] = points / (time.perf_counter() - t0)
+            print(f"sweep {points} points on {workers} Dask worker(s): "
+                  f"{rates[workers]:.1f} points/s (in-process: {rates[0]:.1f} points/s)")
+    print(f"parallel efficiency on 2 workers: {rates[2] / (2 * rates[1]):.0%} (target >= 80 %)")
 
 
 if __name__ == "__main__":

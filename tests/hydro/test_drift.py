@@ -8,9 +8,9 @@ import pytest
 
 from moorsim.errors import CaseError
 from moorsim.hydro import hulls
-from moorsim.io.hydro_case import load_spec, run_case
 from moorsim.hydro.drift import inertia_matrix, mean_drift, theta_grid
 from moorsim.hydro.panel import solve
+from moorsim.io.hydro_case import load_spec, run_case
 
 RHO, G = 1025.0, 9.81
 L, B, T = 20.0, 10.0, 4.0

@@ -12,13 +12,13 @@ import zarr
 from moorsim.analysis.sweep import run_point, store_path
 
 
-def die_once(case, overrides, analysis):
+def die_once(system, values, analysis):
     """Kill the worker process the first time it meets the marked point."""
     marker = Path(os.environ["MOORSIM_TEST_MARKER"])
-    if overrides[-1].endswith("=1.5") and not marker.exists():
+    if values.get("current.speed_kn") == 1.5 and not marker.exists():
         marker.write_text("killed")
         os._exit(1)
-    return run_point(case, overrides, analysis)
+    return run_point(system, values, analysis)
 
 
 def done_mask(output: Path) -> np.ndarray:

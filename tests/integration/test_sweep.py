@@ -14,9 +14,9 @@ import xarray as xr
 import zarr
 from sweep_helpers import done_chunks, done_mask
 
-from moorsim import CaseError
-from moorsim.analysis.sweep import run_point, store_path, sweep
-from moorsim.io.results import read_dataset
+from moorsim import CaseError, api
+from moorsim.analysis.sweep import run_point, store_path
+from moorsim.analysis.sweep import sweep as run_sweep
 
 PARAMS = {"vessel.fairlead_x_m": np.array([20.0, 29.4857, 35.0]),
           "current.speed_kn": np.array([1.0, 1.5, 2.5])}
@@ -29,19 +29,25 @@ def _same(a, b) -> bool:
         (a.status.values == b.status.values).all()
 
 
-def _overrides(params) -> list[list[str]]:
-    """The point overrides of a grid, in the sweep's (C) order."""
-    return [[f"{k}={float(v)!r}" for k, v in zip(params, combo, strict=True)]
+def sweep(case, params, out, overrides=None, **kwargs):
+    """The sweep of a case loaded with ``overrides`` (its hash identifies the store)."""
+    loaded = api.load(case, overrides)
+    return run_sweep(loaded.system, params, out, case_hash=loaded.case_hash, **kwargs)
+
+
+def _overrides(params) -> list[list[tuple[str, float]]]:
+    """The point values of a grid, in the sweep's (C) order."""
+    return [sorted((k, float(v)) for k, v in zip(params, combo, strict=True))
             for combo in itertools.product(*params.values())]
 
 
 def _counting(calls: list, fail_after: int | None = None):
-    """A point function that logs its overrides (and raises after ``fail_after`` calls)."""
-    def job(case, overrides, analysis):
+    """A point function that logs its values (and raises after ``fail_after`` calls)."""
+    def job(system, values, analysis):
         if fail_after is not None and len(calls) == fail_after:
             raise KeyboardInterrupt
-        calls.append(overrides)
-        return run_point(case, overrides, analysis)
+        calls.append(sorted(values.items()))
+        return run_point(system, values, analysis)
     return job
 
 
@@ -72,7 +78,6 @@ def test_store_is_the_result_dataset(local, local_out):
     assert _same(ds, local) and (ds.message.values == local.message.values).all()
     assert (ds.done.values == 1).all()
     assert ds.psi_1.encoding["chunks"] == (1, 1)  # one chunk per point
-    assert _same(read_dataset(local_out), local)  # and the NetCDF as before
 
 
 def test_resume_after_interruption(tmp_path, local):
@@ -87,7 +92,7 @@ def test_resume_after_interruption(tmp_path, local):
 
     with pytest.raises(Stop):
         sweep(CASE, PARAMS, out, progress=stop_after_four)
-    assert not out.exists() and int(done_mask(out).sum()) == 4
+    assert int(done_mask(out).sum()) == 4
     first = done_chunks(out)
     calls = []
     ds = sweep(CASE, PARAMS, out, point_function=_counting(calls))
@@ -119,7 +124,8 @@ def test_rerun_of_a_different_sweep_is_refused(tmp_path):
     others = [({"current.speed_kn": np.array([1.0, 2.0])}, {}, "parameter values"),
               ({"vessel.fairlead_x_m": np.array([1.0, 2.5])}, {}, "parameters"),
               (params, {"analysis": "simulate"}, "analysis"),
-              (params, {"base_overrides": ["hawser.working_length_m=60.0"]}, "--set")]
+              (params, {"overrides": ["hawser.working_length_m=60.0"]},
+               "case file contents")]
     for other, kwargs, what in others:
         with pytest.raises(CaseError, match=f"holds a sweep with different {what}") as err:
             sweep(CASE, other, out, point_function=_counting([], fail_after=0), **kwargs)

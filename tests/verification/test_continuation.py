@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from moorsim import api
+from moorsim.analysis.branches import continuation
 from moorsim.analysis.continuation import Problem, continue_branch, switch_branch
 from moorsim.analysis.equilibria import find_equilibria
-from moorsim.analysis.branches import continuation
 
 
 def test_fold_normal_form_located():

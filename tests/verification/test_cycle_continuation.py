@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 
 from moorsim import api
+from moorsim.analysis.branches import parameter_problem
 from moorsim.analysis.continuation import continue_branch
 from moorsim.analysis.cycles import continue_cycles, cycles_dataset, orbit_from_hopf
 from moorsim.analysis.equilibria import find_equilibria
 from moorsim.analysis.simulate import simulate
-from moorsim.analysis.branches import parameter_problem
 
 
 def _normal_form(sign: float):

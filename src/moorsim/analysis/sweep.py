@@ -70,7 +70,7 @@ def run_point(system, values: dict[str, float], analysis: str) -> dict:
 
     rec: dict = {"status": "ok", "message": "", "pid": os.getpid()}
     try:
-        member = system.with_params(values)
+        member = _check_point(system, values)
         stab = stability(member)
         n = stab.sizes["equilibrium"]
         rec.update(n_equilibria=n, n_stable=int(stab.stable.values.sum()) if n else 0)
@@ -91,6 +91,15 @@ def run_point(system, values: dict[str, float], analysis: str) -> dict:
     except MoorsimError as err:
         rec.update(status="error", message=str(err))
     return rec
+
+
+def _check_point(system, values: dict[str, float]):
+    """The system at a point, its case fields validated (also those that are system
+    parameters); CaseError for an invalid value."""
+    fields = {k: v for k, v in values.items() if k not in system.param_names}
+    if fields and getattr(system, "rebuilder", None) is not None:
+        system.rebuilder.validate(fields)
+    return system.with_params(values)
 
 
 def run_batch(job: Callable, system, batch: list[tuple[int, dict]], analysis: str
@@ -248,6 +257,7 @@ def sweep(system, params: dict[str, np.ndarray], output: Path, analysis: str = "
         raise CaseError(f"sweep analysis {analysis!r} unknown; allowed: {', '.join(ANALYSES)}")
     for key in params:  # fail fast on a key that is neither a parameter nor a field
         system.field_value(key)
+    _check_point(system, {k: float(np.asarray(v)[0]) for k, v in params.items()})
     job = point_function or run_point
     keys = list(params)
     combos = list(itertools.product(*(params[k] for k in keys)))

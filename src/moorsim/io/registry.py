@@ -199,6 +199,10 @@ class CaseRebuilder:
             node[int(last) if isinstance(node, list) else last] = float(value)
         return data
 
+    def validate(self, fields: Mapping[str, float]) -> None:
+        """CaseError unless the case with ``fields`` set is valid (aliased fields too)."""
+        _validate(self.kind, self._mapping({**self.fields, **fields}), self.source)
+
     def rebuild(self, fields: Mapping[str, float]) -> Any:
         """The system with ``fields`` set (on top of this rebuilder's own)."""
         merged = {**self.fields, **{k: float(v) for k, v in fields.items()}}

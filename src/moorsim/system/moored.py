@@ -155,7 +155,7 @@ class MooredSystem(BaseSystem):
         drag on, or when asked (``method='central'``)."""
         x = np.asarray(x, float)
         if self.case.line_drag or method == "central":
-            return super().jacobian(x, p, "central")
+            return self._central(x, p)
         self._require_hull()
         pv = self.params(p)
         loads = self._lines(x, pv)
@@ -169,6 +169,17 @@ class MooredSystem(BaseSystem):
         cols = np.imag(self._core(ys, pv, ls, np.zeros((4, 1)))) / steps[None, :]
         jac = cols[:, :n]
         jac[:, :k] += cols[:, n:] @ loads.jacobian
+        return jac
+
+    def _central(self, x: np.ndarray, p=None) -> np.ndarray:
+        """Central differences of the right-hand side, one state at a time (the line
+        engine takes one state per call)."""
+        steps = 1e-7 * self.state_scales(p)
+        jac = np.empty((x.size, x.size))
+        for k in range(x.size):
+            dx = np.zeros(x.size)
+            dx[k] = steps[k]
+            jac[:, k] = (self.rhs(0, x + dx, p) - self.rhs(0, x - dx, p)) / (2 * steps[k])
         return jac
 
     # -- hooks --------------------------------------------------------------------------
