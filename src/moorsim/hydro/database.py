@@ -31,6 +31,7 @@ as ``<name>__re`` and ``<name>__im`` and :func:`read_database` joins them again.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -78,7 +79,9 @@ def write_database(ds: xr.Dataset, path: str | Path) -> Path:
             out = out.drop_vars(name)
     attrs = {k: (v if not isinstance(v, bool) else int(v)) for k, v in out.attrs.items()}
     out.attrs = attrs
-    tmp = path.with_name(path.name + ".tmp")
+    # the temporary name is per process: two processes filling the same panel-method
+    # cache entry (moorsim.hydro.panel.cached) each write their own, and the last rename wins
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
     out.to_netcdf(tmp)
     tmp.replace(path)
     return path
