@@ -77,10 +77,9 @@ def run_point(system, values: dict[str, float], analysis: str) -> dict:
         if n:
             first = stab.isel(equilibrium=0)
             rec["unstable_1"] = int(first.unstable_count)
-            for name in fields(system):
-                base = name[:-2]
-                if name.endswith("_1") and base in stab and stab[base].dims == ("equilibrium",):
-                    rec[name] = float(first[base])
+            for name, var in stab.data_vars.items():  # positions and scalar outputs
+                if var.dims == ("equilibrium",) and np.issubdtype(var.dtype, np.floating):
+                    rec[f"{name}_1"] = float(first[name])
         if stab.attrs.get("region"):
             rec["message"] = f"region {stab.attrs['region']}"
         if analysis == "simulate":

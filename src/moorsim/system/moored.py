@@ -28,7 +28,7 @@ import dataclasses
 
 import numpy as np
 
-from ..errors import CaseError, Unsupported
+from ..errors import CaseError
 from ..lines.system import line_loads
 from ..model.moored import MooredCase
 from .base import BaseSystem, Guess, Output
@@ -289,9 +289,3 @@ class MooredSystem(BaseSystem):
         new = MooredSystem(dataclasses.replace(self.case, line_drag=True))
         new.rebuilder, new._fast = self.rebuilder, dict(self._fast)
         return new._set_fast(self._fast) if self._fast else new
-
-    def check_dynamics(self) -> None:
-        """Unsupported unless the case can move in time (hull, turret inertia)."""
-        self._require_hull()
-        if self._free and self.case.mooring.turret.inertia_kgm2 is None:  # pragma: no cover
-            raise Unsupported("a free turret needs its inertia for dynamics")
