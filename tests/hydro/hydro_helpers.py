@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from moorsim.hydro.wamit import read_wamit
+from moorsim.io.wamit import read_wamit
 
 # real WAMIT output of the IEA 15 MW UMaine semi (Apache-2.0, see tests/data/iea15_wamit)
 IEA = Path(__file__).resolve().parents[1] / "data" / "iea15_wamit"

@@ -9,7 +9,7 @@ import xarray as xr
 from capytaine.io.wamit import export_to_wamit
 
 from moorsim.hydro import hulls, panel
-from moorsim.hydro.wamit import read_wamit, write_wamit
+from moorsim.io.wamit import read_wamit, write_wamit
 
 OMEGA = np.array([0.4, 0.8, 1.2, 1.6])
 BETA = np.radians([180.0, 90.0])
@@ -69,7 +69,7 @@ def test_capytaines_own_wamit_export_is_read_back(barge, tmp_path):
 def test_capytaine_netcdf_is_imported(barge, tmp_path):
     from capytaine.io.xarray import save_dataset_as_netcdf
 
-    from moorsim.hydro.pipeline import from_source
+    from moorsim.io.hydro_sources import from_source
 
     mesh, ds = barge
     body = cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)),

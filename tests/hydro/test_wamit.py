@@ -14,7 +14,7 @@ from hydro_helpers import IEA
 
 from moorsim.errors import CaseError, ResultFileError, Unsupported
 from moorsim.hydro.database import DOFS, empty_database
-from moorsim.hydro.wamit import read_wamit, write_wamit
+from moorsim.io.wamit import read_wamit, write_wamit
 
 FOLDER = IEA
 needs_iea = pytest.mark.skipif(not FOLDER.is_dir(), reason="IEA-15 WAMIT files absent")
@@ -324,14 +324,14 @@ def test_bad_rows(tmp_path, text, error, match):
 @needs_iea
 def test_ulen_default_warns_and_scales(tmp_path, caplog, iea):
     prefix = _copy_iea(tmp_path)
-    with caplog.at_level(logging.WARNING, logger="moorsim.hydro.wamit"):
+    with caplog.at_level(logging.WARNING, logger="moorsim.io.wamit"):
         ds = read_wamit(prefix)
     assert any("ULEN" in r.getMessage() for r in caplog.records)
     assert ds.attrs["wamit_ulen"] == 1.0 and ds.attrs["water_depth"] == np.inf
     (tmp_path / "run.gdf").write_text("mesh\n2.0 9.80665  ULEN GRAV\n")
     (tmp_path / "run.pot").write_text("header\n-1.0   (HBOT)\n")
     caplog.clear()
-    with caplog.at_level(logging.WARNING, logger="moorsim.hydro.wamit"):
+    with caplog.at_level(logging.WARNING, logger="moorsim.io.wamit"):
         scaled = read_wamit(prefix)
     assert not caplog.records and scaled.attrs["water_depth"] == np.inf
     power = 3 + ROT[:, None] + ROT[None, :]

@@ -120,6 +120,6 @@ def database_from(source: str, overrides: list[str] | None = None,
         return run_case(source, overrides, cache_dir, progress)
     if overrides:
         raise CaseError("--set applies to hydro cases, not to imported files")
-    from ..hydro.pipeline import from_source
+    from .hydro_sources import from_source
 
     return derive(from_source(source), t_max or 60.0), Path(source).stem

@@ -61,7 +61,7 @@ import numpy as np
 import xarray as xr
 
 from ..errors import CaseError, ResultFileError, Unsupported
-from .database import DOFS, empty_database
+from ..hydro.database import DOFS, empty_database
 
 LOG = logging.getLogger(__name__)
 
