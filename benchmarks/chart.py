@@ -85,7 +85,7 @@ def main(n: int, pretension: float) -> int:
     return 0
 
 
-def sweep_throughput(n: int = 10) -> None:
+def sweep_throughput(n: int = 20) -> None:
     """Points per second of a sweep in-process and on 1 and 2 Dask workers (the workers
     warmed by a first small sweep), and the parallel efficiency on 2."""
     from distributed import Client, LocalCluster

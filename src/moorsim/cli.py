@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import sys
 from contextlib import contextmanager
 from pathlib import Path
@@ -58,7 +59,7 @@ def _with_progress(job, label: str):
 def cases(show: Annotated[str | None, typer.Option(help="print this case as YAML")] = None,
           fields: Annotated[bool, typer.Option(help="document every case-file field")] = False,
           kind: Annotated[str, typer.Option(
-              help="--fields of: spm, mooring, turret or hydro")] = "spm"
+              help="--fields of: spm, mooring, turret, vessel or hydro")] = "spm"
           ) -> None:
     """List the bundled cases, print one, or document the case-file fields."""
     if show:
@@ -471,6 +472,62 @@ def sweep(case: CaseArg,
     write_dataset(ds, path)
     failed = int((ds.status.values != "ok").sum())
     out.print(f"[bold]{case}[/]: {ds.status.size} points, {failed} failed; wrote {path}")
+
+
+@app.command()
+def rao(case: CaseArg, set_: SetOpt = None,
+        heading_deg: Annotated[float | None, typer.Option(
+            help="wave direction relative to the vessel [deg] (default: the case's waves "
+                 "at the equilibrium heading)")] = None,
+        omega: Annotated[str, typer.Option(
+            help="frequencies start:stop:n [rad/s]")] = "0.05:2.5:246",
+        output: Annotated[Path | None, typer.Option("-o", "--output",
+                                                    help="write NetCDF")] = None) -> None:
+    """Linear frequency-domain response of a vessel in waves: RAOs of the six DOFs,
+    and with the case's spectrum the response spectra and significant values."""
+    from .analysis.frequency import response
+    from .io.vessel_case import spectrum_of
+
+    loaded = api.load(case, set_, kinds=("vessel",))
+    w = parse_grid("--omega", omega)
+    spec_fn = spectrum_of(loaded.spec)
+    s = spec_fn(w) if spec_fn is not None else np.zeros_like(w)
+    waves = loaded.spec.waves
+    beta = math.radians(heading_deg if heading_deg is not None else
+                        (waves.direction_deg if waves else 0.0))
+    ds = response(loaded.system, w, s, beta)
+    ds.attrs["case_hash"] = loaded.case_hash
+    path = output or api.default_output(loaded.system.name, "rao")
+    write_dataset(ds, path)
+    _rao_table(ds, spec_fn is not None)
+    out.print(f"wrote {path}")
+
+
+def _rao_table(ds, sea: bool) -> None:
+    table = Table(title=f"{ds.attrs['case']}: response per DOF")
+    for col in ("DOF", "peak |RAO|", "at omega [rad/s]",
+                *(("4 sigma", "Tz [s]") if sea else ())):
+        table.add_column(col, justify="right")
+    for k, dof in enumerate(ds.dof.values):
+        amp = ds.rao_amplitude.values[:, k]
+        i = int(np.argmax(amp))
+        row = [str(dof), f"{amp[i]:.4g}", f"{ds.omega.values[i]:.3f}"]
+        if sea:
+            row += [f"{ds.significant.values[k]:.4g}", f"{ds.zero_crossing_period.values[k]:.3g}"]
+        table.add_row(*row)
+    out.print(table)
+
+
+def parse_grid(option: str, text: str) -> np.ndarray:
+    """``start:stop:n`` as an array; one-line error otherwise."""
+    try:
+        a, b, n = text.split(":")
+        grid = np.linspace(float(a), float(b), int(n))
+    except ValueError:
+        raise MoorsimError(f"{option} {text!r}: expected start:stop:n") from None
+    if grid.size < 1 or not np.all(np.isfinite(grid)) or grid.min() <= 0:
+        raise MoorsimError(f"{option} {text!r}: need n >= 1 and positive finite values")
+    return grid
 
 
 @app.command()

@@ -37,9 +37,22 @@ STATES: dict[str, tuple[str, str]] = {
     "v": ("m/s", "sway velocity relative to water (body axes)"),
     "r": ("rad/s", "yaw rate"),
     "r_T": ("rad/s", "turret yaw rate"),
+    "z": ("m", "heave: reference point along earth z (up) from its rest position"),
+    "roll": ("rad", "roll angle (small)"),
+    "pitch": ("rad", "pitch angle (small)"),
+    "w": ("m/s", "heave velocity"),
+    "p": ("rad/s", "roll rate"),
+    "q": ("rad/s", "pitch rate"),
 }
 #: Degree of freedom of each position state (dominant-DOF labels of modes).
-DOF_OF_STATE: dict[str, str] = {"x": "surge", "y": "sway", "psi": "yaw", "theta": "turret"}
+DOF_OF_STATE: dict[str, str] = {"x": "surge", "y": "sway", "psi": "yaw", "theta": "turret",
+                                "z": "heave", "roll": "roll", "pitch": "pitch"}
+#: The six rigid-body DOFs in database order, with their position and velocity states.
+DOF6: tuple[str, ...] = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+POSITIONS6: tuple[str, ...] = ("x", "y", "z", "roll", "pitch", "psi")
+VELOCITIES6: tuple[str, ...] = ("u", "v", "w", "p", "q", "r")
+#: Unit and long name of the k-th radiation state of a vessel in waves.
+RADIATION_STATE = ("1", "radiation memory state (state-space fit of K(t))")
 
 #: Horizontal-plane SPM state: earth position and heading, relative body velocities.
 SPM_STATES: tuple[str, ...] = ("x", "y", "psi", "u", "v", "r")

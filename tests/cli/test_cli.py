@@ -106,7 +106,6 @@ def test_a_line_that_would_break_is_reported():
 
 @pytest.mark.parametrize("args,fragment", [
     (("lines", "bernitsas1986-spm1"), "has no catenary lines"),
-    (("stability", "wang2007-spm-buoy-line"), "need a 'hull' block"),
     (("lines", "spread3-chain-200m", "--set", "lines.0.lenght_m=3"), "no field 'lenght_m'"),
     (("lines", "spread3-chain-200m", "--set", "lines.7.length_m=3"), "index 7 is out of range"),
     (("lines", "spread3-chain-200m", "--set", "lines.0.length_m=-3"), "greater than 0"),
@@ -117,6 +116,20 @@ def test_bad_mooring_input_one_line_exit_2(args, fragment):
     res = run(*args)
     assert res.returncode == 2
     assert fragment in res.stderr and "Traceback" not in res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1
+
+
+def test_dynamics_of_a_mooring_case_without_hull_is_refused(tmp_path):
+    import yaml
+
+    from moorsim.io.casefile import case_text
+
+    doc = yaml.safe_load(case_text("spread3-chain-200m"))
+    del doc["hull"]
+    path = tmp_path / "nohull.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    res = run("stability", str(path))
+    assert res.returncode == 2 and "need a 'hull' block" in res.stderr
     assert len(res.stderr.strip().splitlines()) == 1
 
 

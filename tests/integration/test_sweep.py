@@ -77,7 +77,8 @@ def test_store_is_the_result_dataset(local, local_out):
         ds = ds.load()
     assert _same(ds, local) and (ds.message.values == local.message.values).all()
     assert (ds.done.values == 1).all()
-    assert ds.psi_1.encoding["chunks"] == (1, 1)  # one chunk per point
+    assert ds.done.encoding["chunks"] == (1, 1)  # one done flag file per point
+    assert ds.psi_1.encoding["chunks"] == (1, 3)  # values in blocks along the last key
 
 
 def test_resume_after_interruption(tmp_path, local):

@@ -26,6 +26,11 @@ def test_all_bundled_cases_validate():
         if casefile.case_kind(name) == "turret":
             assert len(api.load(name).case.mooring.lines) >= 1
             continue
+        if casefile.case_kind(name) == "vessel":  # schema only: no database derived here
+            from moorsim.io.registry import schema_of
+
+            assert schema_of("vessel").model_validate(casefile.read_raw(name)).body.mass_kg > 0
+            continue
         if casefile.case_kind(name) == "hydro":
             from moorsim.io.hydro_case import load_spec
 

@@ -69,9 +69,11 @@ def test_equilibrium_is_at_rest(spread):
 
 
 def test_free_turret_is_not_simulated():
-    # a free turret now has its own dynamics, but only with turret.inertia_kgm2: the
-    # bundled case gives none, so a system with a hull is refused
-    mooring = api.load("turret4-chain-200m").case
-    assert mooring.mooring.turret.inertia_kgm2 is None
+    # a free turret has its own dynamics, but only with turret.inertia_kgm2: without it
+    # a system with a hull is refused
+    from moorsim.io import casefile
+
+    raw = casefile.read_raw("turret4-chain-200m")
+    del raw["turret"]["inertia_kgm2"]
     with pytest.raises(CaseError, match="free turret needs turret.inertia_kgm2"):
-        _system(mooring)
+        api.load("turret4-chain-200m", raw=raw)

@@ -37,9 +37,9 @@ def find_equilibria(system, p=None) -> tuple[list[np.ndarray], int]:
             rejected += 1
             continue
         try:
-            x = newton(lambda z: system.residual(z, p), lambda z: system.jacobian(z, p),
-                       guess.x, what=f"equilibrium from {guess.label or 'a start'}",
-                       **opts).x
+            x = guess.x if guess.converged else newton(
+                lambda z: system.residual(z, p), lambda z: system.jacobian(z, p), guess.x,
+                what=f"equilibrium from {guess.label or 'a start'}", **opts).x
         except ConvergenceError:
             if guess.required:
                 raise

@@ -14,6 +14,7 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import math
 import os
 from collections.abc import Callable
 from pathlib import Path
@@ -23,7 +24,8 @@ import xarray as xr
 
 from ..errors import CaseError, SimulationError
 from ..model.case import InitialCondition, SimulationSettings
-from ..numerics.integrate import check_method, integrate
+from ..numerics.integrate import FIXED, check_method, integrate
+from ..numerics.memory import Memory
 from ..results.provenance import provenance
 from .stability import stability as stability_analysis
 from .verdict import judge
@@ -33,6 +35,7 @@ LOG = logging.getLogger(__name__)
 #: blow-up.
 BLOWUP = 100.0
 CHUNKS = 100  # progress and checkpoint intervals per run
+VELOCITIES = ("u", "v", "w", "p", "q", "r", "r_T")
 
 
 def _positions(system, init: InitialCondition, eq: xr.Dataset) -> np.ndarray:
@@ -49,30 +52,32 @@ def _positions(system, init: InitialCondition, eq: xr.Dataset) -> np.ndarray:
         if init.x_m is None or init.y_m is None:
             raise CaseError("simulation.initial: give x_m and y_m, or from_equilibrium")
         psi = float(init.psi_rad or 0.0)
-        base = np.array([init.x_m, init.y_m, psi, psi][:len(pos)], float)
-    offset = np.array([init.dx_m, init.dy_m, init.dpsi_rad, init.dpsi_rad][:len(pos)])
-    return base + offset
+        start = {"x": init.x_m, "y": init.y_m, "psi": psi, "theta": psi}
+        base = np.array([start.get(s, 0.0) for s in pos], float)
+    by_name = {"x": init.dx_m, "y": init.dy_m, "psi": init.dpsi_rad, "theta": init.dpsi_rad,
+               "z": init.dz_m, "roll": init.droll_rad, "pitch": init.dpitch_rad}
+    return base + np.array([by_name[s] for s in pos])
 
 
 def initial_state(system, init: InitialCondition, eq: xr.Dataset) -> np.ndarray:
     """Initial state vector [SI] from an initial condition and the equilibria dataset:
     at rest over ground unless velocities are given."""
     y = system.rest_state(_positions(system, init, eq))
-    k = len(system.positions())
+    at = {s: i for i, s in enumerate(system.state_names)}
     if init.u_mps is not None:
-        y[k] = init.u_mps
+        y[at["u"]] = init.u_mps
     if init.v_mps is not None:
-        y[k + 1] = init.v_mps
-    y[k + 2] = init.r_radps
+        y[at["v"]] = init.v_mps
+    y[at["r"]] = init.r_radps
     return y
 
 
 def _blowup(system):
-    k = len(system.positions())
-    scales = system.state_scales()[k:]
+    idx = np.array([i for i, s in enumerate(system.state_names) if s in VELOCITIES])
+    scales = system.state_scales()[idx]
 
     def blowup(t, y):
-        return BLOWUP - float(np.max(np.abs(y[k:]) / scales))
+        return BLOWUP - float(np.max(np.abs(y[idx]) / scales))
 
     blowup.terminal = True
     return blowup
@@ -84,22 +89,41 @@ def _key(system, y0, t_end, rtol, dt, case_hash, method) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def _load_checkpoint(path: Path | None, key: str):
+def _load_checkpoint(path: Path | None, key: str, memory=None):
     if path is None or not path.exists():
         return None
     with np.load(path, allow_pickle=False) as data:
         if str(data["key"]) != key:
             return None
+        if memory is not None:  # the convolution's velocity history
+            memory.buffer, memory.count = data["memory"].copy(), int(data["memory"].shape[0])
         return (list(data["t"]), list(data["y"]), list(data["ev_t"]), list(data["ev_kind"]))
 
 
-def _save_checkpoint(path: Path | None, key, ts, ys, ev_t, ev_kind) -> None:
+def _save_checkpoint(path: Path | None, key, ts, ys, ev_t, ev_kind, memory=None) -> None:
     if path is None:
         return
     tmp = path.with_name(path.name + ".tmp.npz")
+    history = memory.buffer[:memory.count] if memory is not None else np.zeros((0, 6))
     np.savez(tmp, key=key, t=np.asarray(ts), y=np.asarray(ys), ev_t=np.asarray(ev_t, float),
-             ev_kind=np.asarray(ev_kind, dtype="U16"))
+             ev_kind=np.asarray(ev_kind, dtype="U16"), memory=history)
     os.replace(tmp, path)
+
+
+def _memory(system, method: str, dt: float, step: float | None, t_end: float):
+    """The fixed step [s] and, for a system with a convolution kernel, its Memory."""
+    if method not in FIXED:
+        return None, None
+    h = dt / math.ceil(dt / step - 1e-9) if step else dt
+    kernel_half = (system.memory_kernel(0.5 * h) if hasattr(system, "memory_kernel")
+                   else None)
+    if kernel_half is None:
+        return h, None
+    if abs(t_end / dt - round(t_end / dt)) > 1e-9:
+        raise CaseError(f"simulation: with the convolution the end time ({t_end:g} s) must "
+                        f"be a multiple of the output step ({dt:g} s)")
+    index = np.array([system.state_names.index(v) for v in ("u", "v", "w", "p", "q", "r")])
+    return h, Memory(kernel_half, h, index)
 
 
 def _grid(t_end: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -111,14 +135,17 @@ def _grid(t_end: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
 
 def run(system, y0: np.ndarray, t_end: float, dt: float, rtol: float, events: list,
         method: str = "DOP853", progress: Callable[[float], None] | None = None,
-        checkpoint: Path | None = None, case_hash: str = ""):
-    """Integrate from ``y0`` to ``t_end`` [s] with output every ``dt`` [s].
+        checkpoint: Path | None = None, case_hash: str = "", step: float | None = None):
+    """Integrate from ``y0`` to ``t_end`` [s] with output every ``dt`` [s] (a fixed-step
+    method: steps of at most ``step`` [s], default ``dt``).
 
     Returns times, states (n, m), event times, event kinds and a divergence message.
     Raises :class:`SimulationError` if the integrator fails or a state is not finite.
     """
-    key = _key(system, y0, t_end, rtol, dt, case_hash, method)
-    saved = _load_checkpoint(checkpoint, key)
+    h, memory = _memory(system, method, dt, step, t_end)
+    key = _key(system, y0, t_end, rtol, (dt, h), case_hash, method)
+    saved = _load_checkpoint(checkpoint, key, memory)
+    rhs = system.rhs if memory is None else (lambda t, y, mu: system.rhs(t, y, None, mu))
     ts, ys, ev_t, ev_kind = saved or ([0.0], [np.asarray(y0, float)], [], [])
     atol = rtol * system.state_scales()
     events = [*events, _blowup(system)]
@@ -128,8 +155,8 @@ def run(system, y0: np.ndarray, t_end: float, dt: float, rtol: float, events: li
     for i0, i1 in zip(bounds[:-1], bounds[1:], strict=True):
         if grid[i1] <= ts[-1]:
             continue  # done before a restart
-        sol = integrate(system.rhs, (grid[i0], grid[i1]), ys[-1], method,
-                        grid[i0 + 1:i1 + 1], rtol, atol, events)
+        sol = integrate(rhs, (grid[i0], grid[i1]), ys[-1], method, grid[i0 + 1:i1 + 1],
+                        rtol, atol, events, step=h, memory=memory)
         if sol.status == -1 or not sol.finite:
             raise SimulationError(f"integration failed between t = {grid[i0]:.6g} s and "
                                   f"{grid[i1]:.6g} s: {sol.message}; try a smaller rtol or "
@@ -143,7 +170,7 @@ def run(system, y0: np.ndarray, t_end: float, dt: float, rtol: float, events: li
             diverged = (f"velocities exceeded {BLOWUP:g} times their scales at "
                         f"t = {sol.t_events[-1][0]:.6g} s")
             break
-        _save_checkpoint(checkpoint, key, ts, ys, ev_t, ev_kind)
+        _save_checkpoint(checkpoint, key, ts, ys, ev_t, ev_kind, memory)
         if progress is not None:
             progress(grid[i1] / t_end)
     return np.asarray(ts), np.asarray(ys), np.asarray(ev_t), ev_kind, diverged
@@ -174,15 +201,24 @@ def simulate(system, t_end_s: float | None = None, initial: InitialCondition | N
         raise CaseError(f"simulation: t_end {t_end} s and output step {dt} s must be > 0")
     stab = stability_analysis(system, case_hash=case_hash) if stab is None else stab
     _warn_output_step(stab, dt)
+    if method in FIXED:
+        _check_fixed_step(stab, settings.time_step_s or dt)
     y0 = initial_state(system, initial or settings.initial, stab)
     events = system.events(tension_limit_N=tension_limit_N)
     t, y, ev_t, ev_kind, diverged = run(system, y0, t_end, dt, rtol, events, method,
-                                        progress, checkpoint, case_hash or "")
+                                        progress, checkpoint, case_hash or "",
+                                        settings.time_step_s)
     ds = _dataset(system, t, y, ev_t, ev_kind, tscale, stab)
     ds.attrs.update(provenance("simulate", system.name, case_hash, method=method,
                                rtol=rtol, output_step_s=dt, t_end_s=t_end,
+                               time_step_s=settings.time_step_s,
                                initial=[float(a) for a in y0]))
-    ds.attrs.update(_verdict(system, t, y, ds, stab, diverged, tscale))
+    if system.forced():
+        stats = _statistics(system, ds, settings.statistics_skip_s, diverged)
+        ds = ds.merge(stats)
+        ds.attrs.update(stats.attrs)
+    else:
+        ds.attrs.update(_verdict(system, t, y, ds, stab, diverged, tscale))
     ds.attrs.update(system.result_attrs())
     if checkpoint is not None and checkpoint.exists():
         checkpoint.unlink()
@@ -211,6 +247,28 @@ def _verdict(system, t, y, ds, stab, diverged, tscale) -> dict:
     return attrs
 
 
+def _statistics(system, ds: xr.Dataset, skip_s: float, diverged: str) -> xr.Dataset:
+    """A forced run's verdict: the statistics and spectra of its motions, wave
+    elevations and line tensions (:mod:`moorsim.analysis.statistics`)."""
+    from .statistics import dataset as stats_dataset
+
+    t = ds.time.values
+    channels = {s: ds[s].values for s in system.positions() if np.ptp(ds[s].values) > 0}
+    for name, var in ds.data_vars.items():
+        if var.dims == ("time",) and name.startswith(("wave_elevation", "tension")):
+            channels[name] = var.values
+        elif name == "fairlead_tension":
+            for k, line in enumerate(ds[var.dims[0]].values):
+                channels[f"tension_{line}"] = var.values[k]
+    if t[-1] - t[0] <= skip_s or t.size < 32:
+        return xr.Dataset(attrs={"verdict": "too short for statistics",
+                                 "verdict_message": diverged or "run too short"})
+    out = stats_dataset(t, channels, skip_s)
+    out.attrs.update(verdict="diverged" if diverged else "forced response",
+                     verdict_message=diverged or "statistics of the forced response")
+    return out
+
+
 def _refine_cycle(system, start: np.ndarray, period: float) -> dict:
     """Shooting from the simulation's end: the exact period and the Floquet multipliers."""
     from ..errors import ConvergenceError
@@ -225,6 +283,27 @@ def _refine_cycle(system, start: np.ndarray, period: float) -> dict:
             "limit_cycle_period_shooting_s": orbit.period,
             "limit_cycle_floquet_moduli": [float(m) for m in np.abs(orbit.multipliers)],
             "limit_cycle_stable": int(orbit.stable)}
+
+
+#: RK4's stability limit |lambda| h on the negative real axis is 2.785; on the imaginary
+#: axis 2.828. Refused above RK4_LIMIT, warned above 20 steps per shortest period.
+RK4_LIMIT = 2.5
+
+
+def _check_fixed_step(stab: xr.Dataset, step: float) -> None:
+    """A fixed step against the fastest eigenvalue (refused where RK4 would be unstable)
+    and the shortest natural period (warned below 20 steps per period)."""
+    lam = np.abs(stab.eigenvalue_real.values + 1j * stab.eigenvalue_imag.values)
+    lam = lam[np.isfinite(lam)]
+    if lam.size and lam.max() * step > RK4_LIMIT:
+        raise CaseError(f"simulation.time_step_s: {step:g} s is too long for RK4: the "
+                        f"fastest mode has |lambda| = {lam.max():.4g} 1/s; allowed: at most "
+                        f"{RK4_LIMIT / lam.max():.3g} s")
+    periods = stab.natural_period.values
+    finite = periods[np.isfinite(periods)]
+    if finite.size and step > finite.min() / 20.0:
+        LOG.warning("fixed step %.4g s gives fewer than 20 steps in the shortest natural "
+                    "period %.4g s: expect a period and damping error", step, finite.min())
 
 
 def _warn_output_step(stab: xr.Dataset, dt: float) -> None:
@@ -247,7 +326,7 @@ def _dataset(system, t, y, ev_t, ev_kind, tscale, stab) -> xr.Dataset:
     for i, name in enumerate(system.state_names):
         ds[name] = xr.DataArray(y[:, i], dims="time",
                                 attrs={"units": units[name][0], "long_name": units[name][1]})
-    for name, out in system.outputs(y.T).items():
+    for name, out in {**system.outputs(y.T), **system.time_outputs(t, y)}.items():
         dims = ("time",) if out.dim is None else (out.dim, "time")
         ds[name] = xr.DataArray(np.asarray(out.values), dims=dims,
                                 attrs={"units": out.units, "long_name": out.long_name})

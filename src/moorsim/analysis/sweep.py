@@ -9,14 +9,18 @@ the NetCDF ``output`` (``out/x_sweep.nc`` gives ``out/x_sweep.nc.zarr``; see
   first equilibrium's positions and scalar outputs, the limit-cycle period), ``status`` and
   ``message`` (variable-length
   UTF-8 strings) and ``done`` (int8, 1 once the point is complete), all over the grid
-  dimensions (the case keys, in the order given) with chunks of 1 along each: one chunk
-  file per point and array;
+  dimensions (the case keys, in the order given). ``done`` has chunks of 1 along each
+  dimension (one chunk file per point); the values and texts have blocks of up to
+  :data:`BLOCK` points along the last dimension, so a flush writes few files;
 * one float64 coordinate array per key (its values); the provenance and, in the attribute
   ``sweep_identity`` (JSON), what the store was made for: case, case hash (with the base
   overrides applied), analysis, keys, values and fields.
 
-Each finished point writes its chunks (zarr writes every chunk file atomically), its
-``done`` flag last, so a point cut off mid-write is recomputed. A rerun (after a crash,
+Finished points are held in memory and flushed together (after each Dask batch, at
+least every :data:`FLUSH_S` seconds, and on the way out of an error or Ctrl-C): their
+values first (zarr writes every chunk file atomically), their ``done`` flags last, so a
+point cut off mid-write is recomputed; a hard kill of this process loses at most the
+last :data:`FLUSH_S` seconds of points. A rerun (after a crash,
 Ctrl-C or a lost worker) computes only the points not done; a rerun of a different sweep
 on the same ``output`` is refused with :class:`~moorsim.errors.CaseError`. The store opens
 as the dataset with ``xr.open_zarr(path, consolidated=False)``; at the end the dataset is
@@ -35,6 +39,7 @@ import json
 import math
 import os
 import shutil
+import time
 import uuid
 from collections.abc import Callable
 from pathlib import Path
@@ -50,6 +55,8 @@ TEXTS = ("status", "message")
 _IDENTITY_LABELS = {"case": "case", "case_hash": "case file contents", "analysis": "analysis",
                     "keys": "parameters", "values": "parameter values", "fields": "fields"}
 ANALYSES = ("stability", "simulate")
+BLOCK = 256  # points per value chunk along the last grid dimension
+FLUSH_S = 0.5  # seconds between flushes of finished points to the store
 
 
 def fields(system) -> tuple[str, ...]:
@@ -135,13 +142,15 @@ def _create(path: Path, params: dict[str, np.ndarray], attrs: dict[str, str],
         coord = group.create_array(key, shape=(len(params[key]),), dtype="float64",
                                    dimension_names=[key], fill_value=np.nan)
         coord[...] = np.asarray(params[key], float)
-    grid = {"shape": tuple(len(params[k]) for k in dims), "chunks": (1,) * len(dims),
-            "dimension_names": dims}
+    shape = tuple(len(params[k]) for k in dims)
+    grid = {"shape": shape, "dimension_names": dims,
+            "chunks": (1,) * (len(dims) - 1) + (min(shape[-1], BLOCK),)}
     for name in names:
         group.create_array(name, dtype="float64", fill_value=np.nan, **grid)
     for name in TEXTS:
         group.create_array(name, dtype=str, fill_value="", **grid)
-    group.create_array("done", dtype="int8", fill_value=0, compressors=None, **grid)
+    group.create_array("done", dtype="int8", fill_value=0, compressors=None,
+                       **(grid | {"chunks": (1,) * len(dims)}))
     os.replace(tmp, path)
 
 
@@ -175,25 +184,40 @@ def _open(path: Path, params: dict[str, np.ndarray], identity: dict,
 
 
 class _Writer:
-    """Writes finished points into the open store, the ``done`` flag last."""
+    """Writes finished points into the open store in flushes, the ``done`` flags last."""
 
     def __init__(self, group: zarr.Group, shape: tuple[int, ...], names: tuple[str, ...]):
         self.names = names
         self.arrays = {name: group[name] for name in (*names, *TEXTS, "done")}
         self.shape = shape
+        self.pending: list[tuple[int, dict]] = []
+        self.flushed = time.monotonic()
 
     def done_mask(self) -> np.ndarray:
         """Flat (C order) boolean mask of the points already complete."""
         return np.asarray(self.arrays["done"][...]).ravel() == 1
 
     def write(self, index: int, record: dict) -> None:
-        """Store the record of point ``index`` (flat, C order): values, texts, then done."""
-        at = np.unravel_index(index, self.shape)
-        values = ({f: float(record.get(f, math.nan)) for f in self.names}
-                  | {t: str(record[t]) for t in TEXTS})
-        for name, value in values.items():
-            self.arrays[name][at] = value
-        self.arrays["done"][at] = 1  # last: a point interrupted before this is redone
+        """Hold the record of point ``index`` (flat, C order); flush when due."""
+        self.pending.append((index, record))
+        if time.monotonic() - self.flushed >= FLUSH_S:
+            self.flush()
+
+    def flush(self) -> None:
+        """Store the held points: values and texts, then their done flags."""
+        if self.pending:
+            at = np.unravel_index([i for i, _ in self.pending], self.shape)
+            records = [r for _, r in self.pending]
+            for f in self.names:
+                self.arrays[f].set_coordinate_selection(
+                    at, np.array([float(r.get(f, math.nan)) for r in records]))
+            for t in TEXTS:
+                self.arrays[t].set_coordinate_selection(
+                    at, np.array([str(r[t]) for r in records], dtype=object))
+            # last: a point interrupted before this is redone
+            self.arrays["done"].set_coordinate_selection(at, np.ones(len(records), np.int8))
+            self.pending = []
+        self.flushed = time.monotonic()
 
     def dataset(self, params: dict[str, np.ndarray]) -> dict[str, tuple]:
         """The data variables, read back: fields float, texts as object arrays of str."""
@@ -219,10 +243,10 @@ def _batches(todo: list, workers: int, per_worker: int = 4) -> list[list]:
 
 
 def _run_dask(scheduler, job: Callable, system, analysis: str, todo: list[tuple[int, dict]],
-              finish: Callable[[int, dict], None]) -> None:
+              finish: Callable[[int, dict], None], flush: Callable[[], None]) -> None:
     """Compute the points ``todo`` on a Dask cluster (a Client or a scheduler address) in
-    batches; each finished batch is written here point by point. A client made here is
-    closed here."""
+    batches; each finished batch is handed to ``finish`` point by point, then flushed. A
+    client made here is closed here."""
     from distributed import Client, as_completed
 
     own = not isinstance(scheduler, Client)
@@ -237,6 +261,7 @@ def _run_dask(scheduler, job: Callable, system, analysis: str, todo: list[tuple[
         for fut in as_completed(futures):
             for i, record in fut.result():
                 finish(i, record)
+            flush()
     finally:
         if own:
             client.close()
@@ -278,10 +303,13 @@ def sweep(system, params: dict[str, np.ndarray], output: Path, analysis: str = "
         if progress:
             progress(count, len(combos))
 
-    if scheduler is None:
-        _run_local(job, system, analysis, todo, finish)
-    else:
-        _run_dask(scheduler, job, system, analysis, todo, finish)
+    try:
+        if scheduler is None:
+            _run_local(job, system, analysis, todo, finish)
+        else:
+            _run_dask(scheduler, job, system, analysis, todo, finish, writer.flush)
+    finally:
+        writer.flush()  # also on an error or Ctrl-C: finished points are kept
     coords = {k: (k, np.asarray(params[k], float)) for k in keys}
     ds = xr.Dataset(writer.dataset(params), coords=coords)
     ds.attrs.update(provenance("sweep", system.name, case_hash, point_analysis=analysis,

@@ -28,3 +28,13 @@ lines:
 loads:                           # holds the vessel at the case A offset X = 5.62 m
   force_N: 1.20827e6
   direction_deg: 0.0
+hull:                            # for stability and simulate (slow horizontal motion)
+  # Table 1: 78 617 m^3 displaced (80 583 t at 1.025 t/m^3; the printed 8058.3 t is taken
+  # as a misplaced decimal) and I_zz = 5.04e11 kg m^2; the sway and yaw added masses are
+  # Clarke et al. (1983) for L 289 m, B 35 m, T 13 m, CB 0.598 (ESTIMATED; the paper gives
+  # none), the surge added mass 5 % of the mass (ESTIMATED); no damping given: zero.
+  mass_kg: 8.0583e7
+  yaw_inertia_kgm2: 5.04e11
+  added_mass_surge_kg: 4.03e6
+  added_mass_sway_kg: 9.30e7
+  added_inertia_yaw_kgm2: 4.65e11

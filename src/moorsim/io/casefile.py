@@ -315,10 +315,9 @@ def to_model(spec: CaseSpec) -> SPMCase:
 
 
 def case_kind(name_or_path: str) -> str:
-    """``spm`` (a vessel on a hawser), ``mooring`` (catenary lines), ``turret`` (a
-    turret-moored vessel in current) or ``hydro`` (a panel-method run)."""
-    kind = read_raw(name_or_path).get("kind")
-    return kind if kind in ("mooring", "turret", "hydro") else "spm"
+    """The ``kind`` field of a case (``spm`` when absent); the kinds themselves are
+    :data:`moorsim.io.registry.KINDS`."""
+    return str(read_raw(name_or_path).get("kind", "spm"))
 
 
 def load_spec(name_or_path: str, overrides: list[str] | None = None,
@@ -353,6 +352,10 @@ def _type_name(annotation) -> str:
     if _is_mapping(annotation):
         return "map"
     text = str(annotation)
+    if annotation is bool:
+        return "true or false"
+    if "Literal[" in text and "list" in text:
+        return "list of " + text[text.index("Literal[") + 8:text.index("]")].replace("'", "")
     for key, name in (("list", "list of numbers"), ("int", "integer"), ("float", "number"),
                       ("str", "text")):
         if key in text:

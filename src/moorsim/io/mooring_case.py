@@ -56,15 +56,22 @@ def _steady(spec: MooringCaseSpec) -> tuple[float, float, float]:
         strict=True))
 
 
+def mooring_lines(depth_m: float, line_types: dict, lines: list, turret=None,
+                  rho: float = 1025.0, g: float = 9.80665) -> MooringSystem:
+    """The catenary lines of a case (line-type and line specs of
+    :mod:`moorsim.io.mooring_schema`) as a :class:`MooringSystem`."""
+    types = {k: _line_type(k, v) for k, v in line_types.items()}
+    built = tuple(_line(ln, types) for ln in lines)
+    t = turret
+    tur = None if t is None else Turret((t.x_m, t.y_m), t.locked, t.inertia_kgm2,
+                                        t.damping_Nmsprad)
+    return MooringSystem(depth_m, built, tur, rho, g)
+
+
 def to_mooring(spec: MooringCaseSpec) -> MooredCase:
     """The frozen model of a validated mooring case."""
-    types = {k: _line_type(k, v) for k, v in spec.line_types.items()}
-    lines = tuple(_line(ln, types) for ln in spec.lines)
-    t = spec.turret
-    turret = None if t is None else Turret((t.x_m, t.y_m), t.locked, t.inertia_kgm2,
-                                           t.damping_Nmsprad)
-    system = MooringSystem(spec.depth_m, lines, turret, spec.water_density_kgpm3,
-                           spec.gravity_mps2)
+    system = mooring_lines(spec.depth_m, spec.line_types, spec.lines, spec.turret,
+                           spec.water_density_kgpm3, spec.gravity_mps2)
     hull = damping = None
     if spec.hull is not None:
         hull = HullInertia(**spec.hull.model_dump())

@@ -93,6 +93,20 @@ def _to_mooring(spec):
     return to_mooring(spec)
 
 
+def _vessel_schema():
+    from .vessel_schema import VesselCaseSpec
+
+    return VesselCaseSpec
+
+
+def _build_vessel(spec, source: str):
+    from ..system.vessel import VesselSystem
+    from .vessel_case import to_vessel
+
+    case = to_vessel(spec, source)
+    return case, VesselSystem(case)
+
+
 def _no_system(spec, source: str):
     raise CaseError(f"case {source!r} is a hydro case: run it with 'moorsim hydro'; "
                     "the dynamical commands need a spm, turret or mooring case")
@@ -109,6 +123,8 @@ KINDS: dict[str, Kind] = {
                    "a turret-moored vessel in current (catenary legs)"),
     "mooring": Kind("mooring", _mooring_schema, _build_moored(_to_mooring), {},
                     "a vessel on catenary lines (spread or turret) under steady loads"),
+    "vessel": Kind("vessel", _vessel_schema, _build_vessel, _CURRENT,
+                   "a vessel in waves: the 6-DOF Cummins time domain"),
     "hydro": Kind("hydro", _hydro_schema, _no_system, {},
                   "a panel-method run (moorsim hydro)"),
 }
@@ -174,9 +190,14 @@ class CaseRebuilder:
         node: Any = self._mapping(self.fields)
         for part in key.split("."):
             node = node[int(part)] if isinstance(node, list) else (node or {}).get(part)
+        if isinstance(node, str):  # YAML 1.1 reads 2.0e5 (no exponent sign) as text
+            try:
+                node = float(node)
+            except ValueError:
+                pass
         if isinstance(node, bool) or not isinstance(node, int | float):
             raise CaseError(f"parameter {key!r}: the case gives it no numeric value "
-                            f"({node!r}); set one with --set {key}=VALUE")
+                            f"({str(node)[:40]!r}); set one with --set {key}=VALUE")
         return float(node)
 
     def check(self, key: str) -> None:

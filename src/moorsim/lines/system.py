@@ -37,6 +37,30 @@ class LineLoads:
     jacobian: np.ndarray
 
 
+def line_totals(ms: MooringSystem, q, turret_position=None) -> tuple[np.ndarray, np.ndarray]:
+    """The total horizontal load ``(Fx, Fy, Mz[, Mt])`` of :func:`line_loads` and its
+    Jacobian ``d load/d q``, without the per-line results (the right-hand side's path)."""
+    a = ms.arrays()
+    if a["multi"].any():
+        loads = line_loads(ms, q, turret_position)
+        return loads.total, loads.jacobian
+    q = np.asarray(q, float)
+    n, m = ms.n_dof, a["L"].size
+    mode = 0 if ms.turret is None else (1 if ms.turret.locked else 2)
+    tpos = (np.zeros(2) if ms.turret is None else np.asarray(
+        ms.turret.position if turret_position is None else turret_position, float))
+    total, jac = np.empty(n), np.empty((n, n))
+    ps, rs, ks = np.empty((m, 3)), np.empty((m, 5)), np.empty((m, 2, 2))
+    cs = np.empty(m, dtype=np.int64)
+    sub = a["single"]
+    worst = loads_kernel.loads(q, mode, tpos, sub["anchor"], sub["fair"], sub["L"], sub["ea"],
+                               sub["w"], sub["cb"], total, jac, ps, rs, ks, cs)
+    if worst < 0 or not np.all(np.isfinite(rs)):
+        loads = line_loads(ms, q, turret_position)  # raises, naming the line
+        return loads.total, loads.jacobian
+    return total, jac
+
+
 def line_loads(ms: MooringSystem, q, turret_position=None) -> LineLoads:
     """Horizontal loads of the mooring on the vessel at state ``q`` and their Jacobian.
 

@@ -16,7 +16,8 @@ class InitialCondition:
 
     Either absolute (``x_m``, ``y_m``, ``psi_rad``) or relative to equilibrium number
     ``from_equilibrium`` (1-based, in the order of :func:`moorsim.analysis.equilibria`)
-    plus offsets ``dx_m``, ``dy_m``, ``dpsi_rad``. Velocities: ``None`` means at rest over
+    plus offsets ``dx_m``, ``dy_m``, ``dpsi_rad`` (and, for a vessel in waves, ``dz_m``,
+    ``droll_rad``, ``dpitch_rad``). Velocities: ``None`` means at rest over
     ground (the vessel drifts with nothing but the current acting on it); otherwise the
     velocities relative to the water [m/s, rad/s].
     """
@@ -28,6 +29,9 @@ class InitialCondition:
     dx_m: float = 0.0
     dy_m: float = 0.0
     dpsi_rad: float = 0.0
+    dz_m: float = 0.0
+    droll_rad: float = 0.0
+    dpitch_rad: float = 0.0
     u_mps: float | None = None
     v_mps: float | None = None
     r_radps: float = 0.0
@@ -35,13 +39,17 @@ class InitialCondition:
 
 @dataclass(frozen=True)
 class SimulationSettings:
-    """Defaults of a time simulation: end time [s], initial condition, limits, tolerances."""
+    """Defaults of a time simulation: end time [s], initial condition, limits, tolerances;
+    the step of a fixed-step integrator [s] (None: the output step) and the start-up time
+    left out of the statistics [s]."""
 
     t_end_s: float = 3600.0
     initial: InitialCondition = field(default_factory=InitialCondition)
     tension_limit_N: float | None = None
     rtol: float = 1e-8
     output_step_s: float | None = None
+    time_step_s: float | None = None
+    statistics_skip_s: float = 0.0
 
 
 @dataclass(frozen=True)

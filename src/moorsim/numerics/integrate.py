@@ -16,13 +16,17 @@ from scipy.integrate import solve_ivp
 
 from ..errors import CaseError
 
-#: method name -> short description (all adaptive, error-controlled by rtol/atol)
+#: method name -> short description (adaptive ones error-controlled by rtol/atol)
 METHODS: dict[str, str] = {
     "DOP853": "explicit Runge-Kutta of order 8(5,3), Dormand-Prince (non-stiff)",
     "Radau": "implicit Runge-Kutta Radau IIA of order 5 (stiff)",
     "LSODA": "Adams/BDF with automatic stiffness switching (ODEPACK)",
     "RK45": "explicit Runge-Kutta of order 5(4), Dormand-Prince (non-stiff)",
+    "RK4": "classical Runge-Kutta of order 4, fixed step (with the convolution memory "
+           "of the radiation force where the system has one)",
 }
+#: methods with a fixed step (given by ``step``), not error-controlled
+FIXED = ("RK4",)
 
 
 @dataclass(frozen=True)
@@ -53,18 +57,73 @@ def check_method(method: str) -> str:
 
 def integrate(rhs: Callable[[float, np.ndarray], np.ndarray], t_span: tuple[float, float],
               y0, method: str = "DOP853", t_eval=None, rtol: float = 1e-8, atol=1e-10,
-              events: Sequence[Callable] | None = None, dense: bool = False) -> Integration:
+              events: Sequence[Callable] | None = None, dense: bool = False,
+              step: float | None = None, memory=None) -> Integration:
     """Integrate ``dy/dt = rhs(t, y)`` over ``t_span`` [s] from ``y0``.
 
     ``t_eval``: output times (default: the solver's own steps); ``events``: functions
     ``g(t, y)`` whose zeros are located (a ``terminal`` attribute stops the run). Floating
     point warnings of rejected trial steps are silenced; the caller checks
-    :attr:`Integration.finite` and ``status``.
+    :attr:`Integration.finite` and ``status``. A fixed-step method (:data:`FIXED`) takes
+    steps of at most ``step`` [s] that land on every output time, locates events between
+    steps by linear interpolation, and with ``memory`` (a
+    :class:`moorsim.numerics.memory.Memory`, carried from call to call) passes the
+    convolution force as ``rhs(t, y, mu)``.
     """
     check_method(method)
+    if method in FIXED:
+        return _fixed(rhs, t_span, y0, t_eval, events, step, memory)
     with np.errstate(over="ignore", invalid="ignore"):
         sol = solve_ivp(rhs, t_span, np.asarray(y0, float), method=method, t_eval=t_eval,
                         rtol=rtol, atol=atol, events=events, dense_output=dense)
     t_events = list(sol.t_events) if sol.t_events is not None else []
     return Integration(sol.t, sol.y.T, t_events, int(sol.status), str(sol.message),
                        sol.sol if dense else None)
+
+
+def _fixed(rhs, t_span, y0, t_eval, events, step, memory) -> Integration:
+    """RK4 from output time to output time, events located between steps."""
+    from .memory import rk4
+
+    if step is None or not step > 0:
+        raise CaseError(f"integrator RK4: a step > 0 s is needed (got {step!r})")
+    t0, t1 = float(t_span[0]), float(t_span[1])
+    outs = np.asarray(t_eval if t_eval is not None else [t1], float)
+    events = list(events or [])
+    y = np.asarray(y0, float)
+    t = t0
+    ts, ys, hits = [], [], [[] for _ in events]
+    g_old = [float(e(t, y)) for e in events]
+    with np.errstate(over="ignore", invalid="ignore"):
+        for target in outs:
+            n = max(1, int(np.ceil((target - t) / step - 1e-9)))
+            h = (target - t) / n
+            states = rk4(rhs, t, y, h, n, memory)
+            for k in range(n):
+                tk, yk = t + (k + 1) * h, states[k]
+                stop = _events(events, g_old, hits, tk - h, tk, yk)
+                if stop or not np.all(np.isfinite(yk)):
+                    ts.append(tk)
+                    ys.append(yk)
+                    status = 1 if stop else -1
+                    return Integration(np.array(ts), np.array(ys),
+                                       [np.array(h_) for h_ in hits], status,
+                                       "a terminal event" if stop else "non-finite state")
+            t, y = target, states[-1]
+            ts.append(t)
+            ys.append(y)
+    return Integration(np.array(ts), np.array(ys).reshape(len(ts), -1),
+                       [np.array(h_) for h_ in hits], 0, "fixed-step run finished")
+
+
+def _events(events, g_old, hits, ta, tb, yb) -> bool:
+    """Record sign changes of the event functions over ``[ta, tb]``; True if a terminal
+    one fired."""
+    stop = False
+    for i, e in enumerate(events):
+        g = float(e(tb, yb))
+        if np.sign(g) != np.sign(g_old[i]) and g_old[i] != 0.0:
+            hits[i].append(ta + (tb - ta) * g_old[i] / (g_old[i] - g))
+            stop = stop or bool(getattr(e, "terminal", False))
+        g_old[i] = g
+    return stop

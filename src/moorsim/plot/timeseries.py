@@ -40,10 +40,69 @@ def _series(ds: xr.Dataset) -> list[tuple[str, str]]:
     return [r for r in rows if r[0] in ds]
 
 
+def plot_waves_run(ds: xr.Dataset, out: Path) -> list[Path]:
+    """A vessel in waves: every moving DOF and the wave elevation against time, and
+    their Welch spectra (where the run has statistics)."""
+    plt = _pyplot()
+    rows = [(n, f"{n} [{ds[n].attrs.get('units', '')}]") for n in
+            ("x", "y", "z", "roll", "pitch", "psi", "wave_elevation")
+            if n in ds and np.ptp(ds[n].values) > 0]
+    fig, axes = plt.subplots(len(rows), 1, figsize=(9, 1.5 * len(rows) + 1.5), sharex=True,
+                             squeeze=False)
+    for ax, (name, label) in zip(axes[:, 0], rows, strict=True):
+        ax.plot(ds.time.values, ds[name].values, lw=0.6)
+        ax.set_ylabel(label, fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("time [s]")
+    axes[0, 0].set_title(f"{ds.attrs.get('case', '')}: {ds.attrs.get('verdict_message', '')}",
+                         fontsize=9)
+    paths = [_finish(fig, out, "_timeseries")]
+    if "spectrum" in ds:
+        fig, ax = plt.subplots(figsize=(8, 4.5))
+        for name in ds.channel.values:
+            spec = ds.spectrum.sel(channel=name).values
+            if np.any(spec > 0):
+                ax.semilogy(ds.omega_welch.values, spec, lw=0.8, label=str(name))
+        ax.set_xlabel("omega [rad/s]")
+        ax.set_ylabel("S [unit^2 s/rad]")
+        ax.set_xlim(0, min(4.0, float(ds.omega_welch.values.max())))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        ax.set_title(f"{ds.attrs.get('case', '')}: Welch spectra", fontsize=9)
+        paths.append(_finish(fig, out, "_spectra"))
+    return paths
+
+
+def plot_rao(ds: xr.Dataset, out: Path) -> list[Path]:
+    """|RAO| of the moving DOFs and, with a sea, the response spectra."""
+    plt = _pyplot()
+    moving = [k for k in range(ds.sizes["dof"]) if np.any(ds.rao_amplitude.values[:, k] > 0)]
+    sea = bool(np.any(ds.wave_spectrum.values > 0))
+    fig, axes = plt.subplots(2 if sea else 1, 1, figsize=(8, 7 if sea else 4), squeeze=False)
+    for k in moving:
+        axes[0, 0].plot(ds.omega.values, ds.rao_amplitude.values[:, k], label=str(
+            ds.dof.values[k]))
+        if sea:
+            axes[1, 0].plot(ds.omega.values, ds.response_spectrum.values[:, k],
+                            label=str(ds.dof.values[k]))
+    axes[0, 0].set_ylabel("|RAO| [m/m, rad/m]")
+    axes[0, 0].set_title(f"{ds.attrs.get('case', '')}: frequency-domain response", fontsize=9)
+    if sea:
+        axes[1, 0].set_ylabel("response spectrum")
+    for ax in axes[:, 0]:
+        ax.set_xlabel("omega [rad/s]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    return [_finish(fig, out, "_rao")]
+
+
 def plot_simulation(ds: xr.Dataset, out: Path) -> list[Path]:
     """Offset y/L, distance x/L, heading psi and tension against nondimensional time
     (the SPM paper's Figs. 2-12; every line's tension for a catenary mooring), and the
-    x-y trajectory with the equilibria (when stored)."""
+    x-y trajectory with the equilibria (when stored); a vessel in waves: see
+    :func:`plot_waves_run`."""
+    if "z" in ds:
+        return plot_waves_run(ds, out)
     plt = _pyplot()
     t = ds.time_nd.values
     title = f"{ds.attrs.get('case', '')}: {ds.attrs.get('verdict_message', '')}"
@@ -264,13 +323,47 @@ def plot_spm_chart(ds: xr.Dataset, out: Path) -> list[Path]:
     return [_finish(fig, out, "_chart")]
 
 
+def plot_sweep(ds: xr.Dataset, out: Path) -> list[Path]:
+    """A sweep over one key: every float field against it (failed points as gaps); over
+    two keys: the numbers of equilibria and of stable ones as maps; more keys: refused."""
+    import json
+
+    settings = json.loads(ds.attrs.get("settings", "{}"))
+    keys = list(ds.status.dims)
+    if len(keys) > 2:
+        raise ResultFileError(f"cannot plot a sweep over {len(keys)} keys; plottable: 1 or 2 "
+                              "(select a slice in Python)")
+    plt = _pyplot()
+    if len(keys) == 1:
+        shown = [v for v in ds.data_vars if ds[v].dtype.kind == "f"
+                 and np.isfinite(ds[v].values).any()]
+        fig, axes = plt.subplots(len(shown), 1, figsize=(7, 1.6 * len(shown) + 1),
+                                 sharex=True, squeeze=False)
+        for ax, name in zip(axes[:, 0], shown, strict=True):
+            ax.plot(ds[keys[0]].values, ds[name].values, ".-", lw=1)
+            ax.set_ylabel(name, fontsize=8)
+        axes[-1, 0].set_xlabel(keys[0])
+    else:
+        fig, axes = plt.subplots(1, 2, figsize=(10, 4.5), squeeze=False)
+        for ax, name in zip(axes[0], ("n_equilibria", "n_stable"), strict=True):
+            mesh = ax.pcolormesh(ds[keys[0]].values, ds[keys[1]].values,
+                                 ds[name].transpose(*keys).values.T, shading="nearest")
+            fig.colorbar(mesh, ax=ax, label=name)
+            ax.set_xlabel(keys[0])
+            ax.set_ylabel(keys[1])
+    fig.suptitle(f"{ds.attrs.get('case', '')}: sweep "
+                 f"({settings.get('point_analysis', '')} at every point)", fontsize=9)
+    return [_finish(fig, out, "_sweep")]
+
+
 def plot_dataset(ds: xr.Dataset, out: Path) -> list[Path]:
     """Plot a result dataset by its analysis (``analysis`` attribute); the PNG paths."""
     kind = ds.attrs.get("analysis")
     plotters = {"simulate": plot_simulation, "stability": plot_stability,
                 "equilibria": plot_stability, "statics": plot_statics,
                 "continuation": plot_continuation, "chart": plot_chart,
-                "regions": plot_regions, "cycle-continuation": plot_cycles}
+                "regions": plot_regions, "cycle-continuation": plot_cycles,
+                "sweep": plot_sweep, "rao": plot_rao}
     if kind == "hydro":
         from .hydro import plot_hydro
 

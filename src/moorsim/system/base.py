@@ -43,12 +43,14 @@ class Output(NamedTuple):
 class Guess:
     """A starting point for an equilibrium; ``required``: its failure is an error (else
     the guess is dropped); ``rejected``: why the guess is not a valid equilibrium (it is
-    counted, not solved)."""
+    counted, not solved); ``converged``: ``x`` is already an equilibrium, solved by the
+    system's own Newton options (not polished again)."""
 
     x: np.ndarray
     required: bool = True
     label: str = ""
     rejected: str = ""
+    converged: bool = False
 
 
 class Rebuilder(Protocol):
@@ -136,6 +138,7 @@ class BaseSystem:
 
     def _set_fast(self, fast: Mapping[str, float]) -> BaseSystem:
         new = copy.copy(self)
+        new.__dict__.pop("_jacobians", None)  # a memo of the original's Jacobians
         pv = new.params(dict(fast))
         new.p0 = np.array([pv[n] for n in new.param_names], float)
         new._fast = {**getattr(self, "_fast", {}), **fast}
@@ -185,6 +188,16 @@ class BaseSystem:
     def outputs(self, y, p=None) -> dict[str, Output]:
         """Labelled derived quantities at state(s) ``y`` (state axis first)."""
         return {}
+
+    def time_outputs(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
+        """Derived quantities along a run that depend on time itself (e.g. the wave
+        elevation), at times ``t`` (n,) and states ``y`` (n, m)."""
+        return {}
+
+    def forced(self) -> bool:
+        """True when the system is driven by a time-varying load (waves): a simulation
+        then reports statistics rather than a verdict on its long-run behaviour."""
+        return False
 
     def events(self, p=None, **options) -> list:
         """Event functions ``g(t, y)`` for simulations (``terminal`` attribute optional;
@@ -250,4 +263,6 @@ class BaseSystem:
 
     def state_units(self) -> dict[str, tuple[str, str]]:
         """Unit and long name of every state."""
-        return {s: STATES[s] for s in self.state_names}
+        from ..conventions import RADIATION_STATE
+
+        return {s: STATES.get(s, RADIATION_STATE) for s in self.state_names}

@@ -29,7 +29,7 @@ import dataclasses
 import numpy as np
 
 from ..errors import CaseError
-from ..lines.system import line_loads
+from ..lines.system import line_loads, line_totals
 from ..model.moored import MooredCase
 from .base import BaseSystem, Guess, Output
 
@@ -68,6 +68,11 @@ class MooredSystem(BaseSystem):
         tpos = None if ms.turret is None else (pv["turret_x"], ms.turret.position[1])
         return line_loads(ms, np.real(y[:self._npos]), turret_position=tpos)
 
+    def _totals(self, y, pv) -> tuple[np.ndarray, np.ndarray]:
+        ms = self.case.mooring
+        tpos = None if ms.turret is None else (pv["turret_x"], ms.turret.position[1])
+        return line_totals(ms, np.real(y[:self._npos]), turret_position=tpos)
+
     def mooring_loads(self, y, p=None):
         """The lines' loads (:class:`moorsim.lines.system.LineLoads`) at state ``y``."""
         return self._lines(np.asarray(y, float), self.params(p))
@@ -84,9 +89,10 @@ class MooredSystem(BaseSystem):
         self._require_hull()
         pv = self.params(p)
         y = np.asarray(y)
-        loads = self._lines(y, pv)
-        extra = self._drag(loads, np.real(y), pv) if self.case.line_drag else np.zeros(4)
-        return self._core(y, pv, loads.total, extra)
+        if self.case.line_drag:
+            loads = self._lines(y, pv)
+            return self._core(y, pv, loads.total, self._drag(loads, np.real(y), pv))
+        return self._core(y, pv, self._totals(y, pv)[0], np.zeros(4))
 
     def _core(self, y, pv, lines, extra):
         """Right-hand side from line loads ``lines`` = (Fx, Fy earth, Mz about the CG[, M
@@ -115,7 +121,7 @@ class MooredSystem(BaseSystem):
             rates = [r, y[7]]
         force = np.stack(np.broadcast_arrays(fx + bx + self._m * v * r,
                                              fy + by - self._m * u * r, moment))
-        acc = np.tensordot(self._minv, force, axes=1)
+        acc = self._minv @ force
         out = [c * (u + cu) - s * (v + cv), s * (u + cu) + c * (v + cv), *rates,
                acc[0], acc[1], acc[2]]
         if self._free:
@@ -158,17 +164,28 @@ class MooredSystem(BaseSystem):
             return self._central(x, p)
         self._require_hull()
         pv = self.params(p)
-        loads = self._lines(x, pv)
+        key = (x.tobytes(), tuple(pv.values()))
+        memo = self.__dict__.setdefault("_jacobians", {})
+        if key not in memo:  # equilibria, their stability and region ask at one x
+            if len(memo) >= 8:
+                memo.pop(next(iter(memo)))
+            memo[key] = self._exact_jacobian(x, pv)
+        return memo[key].copy()
+
+    def _exact_jacobian(self, x: np.ndarray, pv: dict[str, float]) -> np.ndarray:
+        """The exact Jacobian at ``x`` with parameter values ``pv``."""
+        p = np.array(list(pv.values()))
+        total, dtotal = self._totals(x, pv)
         n, k = x.size, self._npos
         h = 1e-30  # one batched complex-step call: n state columns, then k line loads
         steps = np.concatenate([h * self.state_scales(p), np.full(k, h)])
         ys = np.repeat(x[:, None], n + k, axis=1).astype(complex)
-        ls = np.repeat(np.asarray(loads.total, float)[:, None], n + k, axis=1).astype(complex)
+        ls = np.repeat(np.asarray(total, float)[:, None], n + k, axis=1).astype(complex)
         ys[np.arange(n), np.arange(n)] += 1j * steps[:n]
         ls[np.arange(k), n + np.arange(k)] += 1j * h
         cols = np.imag(self._core(ys, pv, ls, np.zeros((4, 1)))) / steps[None, :]
         jac = cols[:, :n]
-        jac[:, :k] += cols[:, n:] @ loads.jacobian
+        jac[:, :k] += cols[:, n:] @ dtotal
         return jac
 
     def _central(self, x: np.ndarray, p=None) -> np.ndarray:
@@ -216,21 +233,28 @@ class MooredSystem(BaseSystem):
         return opts
 
     def equilibrium_guesses(self, p=None) -> list[Guess]:
-        """With a current and a free turret: A, heading into the current, then B and B'
-        from A turned by +-0.3 rad (optional). Otherwise the statics start: the origin,
-        a free turret turned into the steady load."""
+        """With a current and a free turret: A, heading into the current, then, where A
+        is statically unstable (an unstable real eigenvalue: the pitchfork), starts for
+        B and B' from A turned by +-0.3 rad (optional). A pair beside a statically stable
+        A (a subcritical pitchfork) is not searched, as in Garza-Rios & Bernitsas (1997).
+        Otherwise the statics start: the origin, the hull of a turret vessel turned
+        into the steady load (the free turret itself as laid out, theta = 0)."""
         from ..numerics.newton import newton
+        from .regions import unstable_counts
 
         pv = self.params(p)
         heading = pv["current_direction"] - np.pi
         if not self._free or self._uncurrented():
             return [Guess(self.rest_state(self._statics_start(pv), p))]
         a = newton(lambda z: self.residual(z, p), lambda z: self.jacobian(z, p),
-                   self.rest_state([0.0, 0.0, heading, heading], p),
+                   self.rest_state([0.0, 0.0, heading, 0.0], p),
                    what="turret equilibrium A", **self.newton_options(p)).x
-        return [Guess(a, label="A")] + [
-            Guess(self.rest_state([a[0], a[1], a[2] + d, a[3]], p), required=False)
-            for d in (0.3, -0.3)]
+        guesses = [Guess(a, label="A", converged=True)]
+        if unstable_counts(self, a, p)[0]:
+            guesses += [Guess(self.rest_state([a[0], a[1], a[2] + d, a[3]], p),
+                              required=False, label=f"A turned by {d:+g} rad")
+                        for d in (0.3, -0.3)]
+        return guesses
 
     def _statics_start(self, pv) -> np.ndarray:
         q = np.zeros(self._npos)
@@ -239,9 +263,7 @@ class MooredSystem(BaseSystem):
         if turret is not None and np.hypot(*ext) > 0:
             q[2] = np.arctan2(-ext[1], -ext[0]) - np.arctan2(turret.position[1],
                                                             turret.position[0])
-            if self._free:
-                q[3] = q[2]
-        return q
+        return q  # a free turret starts as laid out (theta = 0): its lines' neutral angle
 
     def equilibrium_labels(self, states, p=None) -> list[str]:
         """A, B, B' for a turret in current (the aligned one first), else numbers."""

@@ -1,0 +1,135 @@
+"""The linear frequency-domain response of a vessel in waves: RAOs, response spectra and
+significant values, and the free decay by inverse transform -- the screening tool and
+the oracle of the time domain, from the same System.
+
+About an equilibrium (calm water, mean loads on) the motions ``xi`` of the free DOFs
+obey, with Capytaine's time dependence ``Re(xi exp(-i omega t))``,
+
+    [C + K - omega^2 (M + A(omega)) - i omega (B(omega) + B_lin)] xi = X(omega, beta)
+
+with ``C + K`` and ``B_lin`` the linearised restoring (hydrostatics, mooring lines and
+springs) and damping (linear viscous, current and wind terms) of the System's own loads
+at the equilibrium (central differences), ``A`` and ``B`` the database's added mass and
+radiation damping and ``X`` its excitation per unit wave amplitude. Quadratic viscous
+damping has no linear part at rest and is left out here (it is zero in the linearised
+response: a case that relies on it should linearise it for its sea state).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from ..conventions import DOF6
+from ..hydro.transfer import excitation_table, heading_weights, radiation_at
+from ..results.provenance import provenance
+from .equilibria import find_equilibria
+
+
+def linearised(system, x_eq: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Restoring ``K`` and damping ``B_lin`` (6, 6) of every load but inertia and
+    radiation, linearised about ``x_eq`` (default: the first equilibrium)."""
+    if x_eq is None:
+        x_eq = find_equilibria(system)[0][0]
+    pv = {**system.params(), "wave_scale": 0.0}
+    zero = np.zeros(6)
+    scales = system.state_scales()
+    k, b = np.zeros((6, 6)), np.zeros((6, 6))
+    for j in range(6):
+        for out, col in ((k, j), (b, 6 + j)):
+            h = 1e-6 * scales[col]
+            yp, ym = x_eq.copy(), x_eq.copy()
+            yp[col] += h
+            ym[col] -= h
+            out[:, j] = -(system.forces(0.0, yp, pv, zero)
+                          - system.forces(0.0, ym, pv, zero)) / (2.0 * h)
+    return k, b
+
+
+def transfer(system, omega, x_eq: np.ndarray | None = None) -> np.ndarray:
+    """The admittance ``H(omega)`` (n, 6, 6): motion per unit force of the free DOFs
+    (zero rows and columns for fixed ones)."""
+    w = np.atleast_1d(np.asarray(omega, float))
+    body = system.case.body
+    k, b_lin = linearised(system, x_eq)
+    a, b = radiation_at(body.database, w)
+    m = body.rigid_mass()
+    free = body.free
+    idx = np.ix_(free, free)
+    h = np.zeros((w.size, 6, 6), complex)
+    for n, wn in enumerate(w):
+        z = k - wn**2 * (m + a[n]) - 1j * wn * (b[n] + b_lin)
+        h[n][idx] = np.linalg.inv(z[idx])
+    return h
+
+
+def excitation_at(system, omega, heading: float) -> np.ndarray:
+    """The database's excitation (n, 6) at ``omega`` and the body-relative ``heading``
+    [rad] (periodic linear interpolation over the headings)."""
+    table = excitation_table(system.case.body.database, system.case.body.axisymmetric)
+    vals = table.at_frequencies(np.atleast_1d(omega))
+    i0, i1, wt = heading_weights(table.heading, np.array([heading]))
+    return (1.0 - wt[0]) * vals[:, i0[0]] + wt[0] * vals[:, i1[0]]
+
+
+def rao(system, omega, heading: float = 0.0, x_eq: np.ndarray | None = None) -> np.ndarray:
+    """Motion per unit wave amplitude (n, 6), complex (``Re(xi exp(-i omega t))`` with the
+    wave crest at the body's reference point at t = 0) [m/m, rad/m]."""
+    h = transfer(system, omega, x_eq)
+    return np.einsum("nij,nj->ni", h, excitation_at(system, omega, heading))
+
+
+def response(system, omega, spectrum: np.ndarray, heading: float = 0.0) -> xr.Dataset:
+    """RAOs, response spectra ``|RAO|^2 S`` and significant values (4 sigma) of every DOF
+    in a long-crested sea of spectrum ``spectrum`` [m^2 s/rad] on ``omega`` [rad/s]."""
+    w = np.asarray(omega, float)
+    r = rao(system, w, heading)
+    s = np.asarray(spectrum, float)
+    resp = np.abs(r) ** 2 * s[:, None]
+    m0 = np.trapezoid(resp, w, axis=0)
+    m2 = np.trapezoid(resp * w[:, None] ** 2, w, axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tz = np.where(m2 > 0, 2.0 * np.pi * np.sqrt(m0 / np.where(m2 > 0, m2, 1.0)), np.nan)
+    ds = xr.Dataset(
+        {"rao_amplitude": (("omega", "dof"), np.abs(r), {"long_name": "|RAO|",
+                                                          "units": "m/m or rad/m"}),
+         "rao_phase": (("omega", "dof"), np.angle(r), {
+             "long_name": "RAO phase (Re(xi exp(-i omega t)), crest at the body at t=0)",
+             "units": "rad"}),
+         "wave_spectrum": (("omega",), s, {"units": "m^2 s/rad"}),
+         "response_spectrum": (("omega", "dof"), resp, {"units": "m^2 s/rad or rad^2 s/rad"}),
+         "significant": (("dof",), 4.0 * np.sqrt(m0), {
+             "long_name": "significant double amplitude 4 sigma", "units": "m or rad"}),
+         "std": (("dof",), np.sqrt(m0), {"long_name": "standard deviation"}),
+         "zero_crossing_period": (("dof",), tz, {"units": "s"})},
+        coords={"omega": ("omega", w, {"units": "rad/s"}), "dof": list(DOF6)})
+    ds.attrs.update(provenance("rao", system.name, "", heading_rad=float(heading)))
+    return ds
+
+
+def decay(system, x0, t, omega_max: float = 40.0, n_omega: int = 40001) -> np.ndarray:
+    """Free decay of the free DOFs from the offsets ``x0`` (6,) at rest, by inverse
+    transform of the linear transfer function: ``x(t) = (2/pi) int_0^inf Re X(omega)
+    cos(omega t) d omega`` with ``Z(omega) X = [i omega (M + A) + B] x0`` and
+    ``Z = C + K - omega^2 (M + A) + i omega (B + B_lin)`` (the Fourier transform of the
+    causal response of Cummins' equation; A, B linear between the database's frequencies,
+    constant above its last one). Returns (n_t, 6)."""
+    w = np.linspace(1e-6, omega_max, n_omega)
+    a, b = radiation_at(system.case.body.database, w)
+    k, b_lin = linearised(system)
+    free = system.case.body.free
+    ix = np.ix_(free, free)
+    m = system.case.body.rigid_mass()[ix]
+    x0 = np.asarray(x0, float)[free]
+    xw = np.empty((w.size, free.size), complex)
+    for n, wn in enumerate(w):
+        mass, damp = m + a[n][ix], b[n][ix] + b_lin[ix]
+        z = k[ix] - wn**2 * mass + 1j * wn * damp
+        xw[n] = np.linalg.solve(z, (1j * wn * mass + damp) @ x0)
+    t = np.atleast_1d(np.asarray(t, float))
+    re = np.real(xw)
+    out = np.zeros((t.size, 6))
+    for i in range(0, t.size, 64):  # blocks of times: bounded memory
+        c = np.cos(np.outer(t[i:i + 64], w))
+        out[i:i + 64, free] = np.trapezoid(c[:, :, None] * re[None], w, axis=1)
+    return 2.0 / np.pi * out

@@ -1,0 +1,96 @@
+"""Statistics of time-domain channels (motions, tensions, wave elevation): mean, standard
+deviation, significant double amplitude, extremes, mean zero-up-crossing period, the
+Welch spectrum, and the most probable maximum for the duration (Rayleigh, and a Weibull
+fitted to the peaks).
+
+Peaks are the largest excursion above the mean between successive up-crossings of the
+mean. The most probable maximum of ``N`` peaks (``N`` = duration / Tz) is the mode of the
+largest of ``N`` independent draws: for a narrow-band Gaussian process (Rayleigh peaks)
+``mean + sigma sqrt(2 ln N)``; for the fitted two-parameter Weibull of the peak
+excursions ``F(x) = 1 - exp(-(x / a)^b)``, ``mean + a (ln N)^(1/b)`` (the asymptotic mode
+``F^-1(1 - 1/N)``). ``pyextremes`` was looked at: it fits block maxima or
+peaks-over-threshold of long records for return values, which a single storm simulation
+does not give; the Weibull fit here is ``scipy.stats.weibull_min`` on the peaks.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import xarray as xr
+from scipy import signal, stats
+
+STATISTICS = ("mean", "std", "sda", "max", "min", "tz", "n_peaks", "mpm_rayleigh",
+              "mpm_weibull", "weibull_shape")
+LONG_NAMES = {"mean": "mean", "std": "standard deviation",
+              "sda": "significant double amplitude (4 sigma)", "max": "maximum",
+              "min": "minimum", "tz": "mean zero-up-crossing period [s]",
+              "n_peaks": "number of peaks (cycles about the mean)",
+              "mpm_rayleigh": "most probable maximum for the duration (Rayleigh)",
+              "mpm_weibull": "most probable maximum for the duration (Weibull fit)",
+              "weibull_shape": "shape of the Weibull fitted to the peaks"}
+
+
+def _peaks(x: np.ndarray) -> np.ndarray:
+    """Largest excursion above zero between successive up-crossings of zero."""
+    up = np.flatnonzero((x[:-1] < 0) & (x[1:] >= 0))
+    return np.array([x[a:b].max() for a, b in zip(up[:-1], up[1:], strict=True)])
+
+
+def channel(t: np.ndarray, x: np.ndarray) -> dict[str, float]:
+    """The statistics of one channel sampled at times ``t`` [s] (:data:`STATISTICS`)."""
+    x = np.asarray(x, float)
+    mean, std = float(np.mean(x)), float(np.std(x))
+    out = {"mean": mean, "std": std, "sda": 4.0 * std, "max": float(x.max()),
+           "min": float(x.min())}
+    peaks = _peaks(x - mean) if std > 0 else np.zeros(0)
+    duration = float(t[-1] - t[0])
+    n = peaks.size
+    out.update(tz=duration / n if n else math.nan, n_peaks=float(n))
+    out["mpm_rayleigh"] = (mean + std * math.sqrt(2.0 * math.log(n)) if n > 1 else math.nan)
+    out["mpm_weibull"], out["weibull_shape"] = _weibull(peaks, mean)
+    return out
+
+
+def _weibull(peaks: np.ndarray, mean: float) -> tuple[float, float]:
+    """Most probable maximum of the peaks' fitted Weibull and its shape (NaN with fewer
+    than 10 peaks)."""
+    good = peaks[peaks > 0]
+    if good.size < 10:
+        return math.nan, math.nan
+    shape, _, scale = stats.weibull_min.fit(good, floc=0.0)
+    n = peaks.size
+    return mean + scale * math.log(n) ** (1.0 / shape), float(shape)
+
+
+def welch(t: np.ndarray, x: np.ndarray, segments: int = 8) -> tuple[np.ndarray, np.ndarray]:
+    """One-sided spectrum in angular frequency: ``omega`` [rad/s] and ``S`` [unit^2
+    s/rad] (Welch, Hann windows, ``segments`` half-overlapping segments, mean removed)."""
+    dt = float(t[1] - t[0])
+    n = max(16, int(2 * t.size / (segments + 1)))
+    f, s = signal.welch(np.asarray(x, float) - np.mean(x), fs=1.0 / dt, nperseg=min(n, t.size))
+    return 2.0 * np.pi * f, s / (2.0 * np.pi)
+
+
+def dataset(t: np.ndarray, channels: dict[str, np.ndarray], skip_s: float = 0.0,
+            segments: int = 8) -> xr.Dataset:
+    """Statistics (channel, statistic) and Welch spectra (channel, omega) of the
+    channels after the first ``skip_s`` seconds (the start-up transient)."""
+    keep = t >= t[0] + skip_s
+    tt = t[keep]
+    names = list(channels)
+    table = np.array([[channel(tt, channels[c][keep])[s] for s in STATISTICS]
+                      for c in names]).reshape(len(names), len(STATISTICS))
+    spectra = [welch(tt, channels[c][keep], segments) for c in names]
+    omega = spectra[0][0] if spectra else np.zeros(0)
+    ds = xr.Dataset(
+        {"statistics": (("channel", "statistic"), table, {
+            "long_name": "channel statistics after the start-up transient"}),
+         "spectrum": (("channel", "omega_welch"), np.array([s for _, s in spectra]).reshape(
+             len(names), omega.size), {"units": "unit^2 s/rad",
+                                       "long_name": "Welch spectrum of the channel"})},
+        coords={"channel": names, "statistic": list(STATISTICS),
+                "omega_welch": ("omega_welch", omega, {"units": "rad/s"})})
+    ds.attrs["statistics_skip_s"] = float(skip_s)
+    return ds

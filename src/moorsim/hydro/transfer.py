@@ -1,0 +1,181 @@
+"""What the time and frequency domains take from a hydrodynamic database: the radiation
+state-space model as one linear system, the retardation kernel on a time step, added mass
+and damping at any frequency, and the wave excitation (and mean drift) of regular
+components at any relative heading.
+
+Headings: the database's ``wave_direction`` values are the directions the waves travel
+towards in body axes. A database that covers only ``[0, pi]`` (a body symmetric about its
+x-z plane, as WAMIT runs with ``ISY`` often are) is completed by the mirror image
+``X(-beta) = S X(beta)``, ``S = diag(1, -1, 1, -1, 1, -1)``. Values between headings are
+linear in the heading, periodic over the full circle, so a relative heading that crosses
++-pi is interpolated between its neighbours on either side. A database with one heading
+(an axisymmetric body) is used at every heading for heave, roll and pitch only where the
+body is axisymmetric: the caller states that (``axisymmetric=True``), else a relative
+heading away from the single one is refused.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import xarray as xr
+
+from ..errors import CaseError
+
+MAT = ("influenced_dof", "radiating_dof")
+MIRROR = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
+
+
+# -- radiation ----------------------------------------------------------------------------
+@dataclass(frozen=True)
+class RadiationStateSpace:
+    """``z' = A z + B v``, ``mu = C z``: the radiation memory force ``mu`` (6,) [N, N m]
+    of the body velocities ``v`` (6,) [m/s, rad/s], every DOF pair's fitted model
+    stacked: ``A`` (n, n) [1/s], ``B`` (n, 6), ``C`` (6, n)."""
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+
+    @property
+    def order(self) -> int:
+        return int(self.A.shape[0])
+
+
+def radiation_state_space(ds: xr.Dataset, dofs=None) -> RadiationStateSpace:
+    """The stacked state-space model of a database with ``ss_*`` variables (pairs of
+    order 0 are left out; ``dofs``: indices of the DOFs kept, default all six)."""
+    if "ss_A" not in ds:
+        raise CaseError("the hydrodynamic database has no state-space radiation model "
+                        "(ss_A ...): derive it first (moorsim hydro)")
+    keep = list(range(6)) if dofs is None else list(dofs)
+    a4 = ds.ss_A.transpose(*MAT, "ss_state", "ss_state_from").values
+    b3 = ds.ss_B.transpose(*MAT, "ss_state").values
+    c3 = ds.ss_C.transpose(*MAT, "ss_state").values
+    order = ds.ss_order.transpose(*MAT).values
+    blocks = [(i, j, int(order[i, j])) for i in keep for j in keep if order[i, j] > 0]
+    n = sum(b[2] for b in blocks)
+    A, B, C = np.zeros((n, n)), np.zeros((n, 6)), np.zeros((6, n))
+    at = 0
+    for i, j, m in blocks:
+        A[at:at + m, at:at + m] = a4[i, j, :m, :m]
+        B[at:at + m, j] = b3[i, j, :m]
+        C[i, at:at + m] = c3[i, j, :m]
+        at += m
+    return RadiationStateSpace(A, B, C)
+
+
+def kernel(ds: xr.Dataset, dt: float, t_max: float | None = None) -> np.ndarray:
+    """The retardation functions ``K`` (n, 6, 6) [influenced, radiating] resampled
+    (linearly) on ``k dt``, ``k = 0 .. n - 1``, up to ``t_max`` [s] (default: the
+    database's last time; K is taken as zero after it: the truncation)."""
+    if "retardation" not in ds:
+        raise CaseError("the hydrodynamic database has no retardation functions: derive "
+                        "them first (moorsim hydro)")
+    k = ds.retardation.transpose("time", *MAT)
+    t = k.time.values.astype(float)
+    end = t[-1] if t_max is None else min(float(t_max), t[-1])
+    grid = np.arange(0.0, end + 0.5 * dt, dt)
+    vals = k.values.reshape(t.size, 36)
+    out = np.stack([np.interp(grid, t, vals[:, m]) for m in range(36)], axis=-1)
+    return out.reshape(grid.size, 6, 6)
+
+
+def radiation_at(ds: xr.Dataset, omega) -> tuple[np.ndarray, np.ndarray]:
+    """Added mass and damping (n, 6, 6) [influenced, radiating] at ``omega`` [rad/s],
+    linear between the database's finite frequencies (constant beyond them)."""
+    w = np.atleast_1d(np.asarray(omega, float))
+    grid = ds.omega.values.astype(float)
+    use = np.isfinite(grid)
+    out = []
+    for name in ("added_mass", "radiation_damping"):
+        v = ds[name].transpose("omega", *MAT).values[use].reshape(use.sum(), 36)
+        v = np.nan_to_num(v)
+        out.append(np.stack([np.interp(w, grid[use], v[:, m]) for m in range(36)],
+                            axis=-1).reshape(w.size, 6, 6))
+    return out[0], out[1]
+
+
+# -- excitation ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class HeadingTable:
+    """A complex (or real) transfer function tabulated over frequency and the full circle
+    of headings: ``values`` (n_omega, n_heading, 6), ``omega`` ascending [rad/s],
+    ``heading`` ascending in [-pi, pi) [rad], closed periodically by the caller."""
+
+    omega: np.ndarray
+    heading: np.ndarray
+    values: np.ndarray
+    axisymmetric: bool = False
+
+    def at_frequencies(self, omega) -> np.ndarray:
+        """Values (n, n_heading, 6) at ``omega`` (linear in frequency; zero outside the
+        tabulated range)."""
+        w = np.asarray(omega, float)
+        flat = self.values.reshape(self.omega.size, -1)
+        re = np.stack([np.interp(w, self.omega, flat[:, m].real, left=0.0, right=0.0)
+                       for m in range(flat.shape[1])], axis=-1)
+        if np.iscomplexobj(flat):
+            im = np.stack([np.interp(w, self.omega, flat[:, m].imag, left=0.0, right=0.0)
+                           for m in range(flat.shape[1])], axis=-1)
+            re = re + 1j * im
+        return re.reshape(w.size, self.heading.size, 6)
+
+
+def heading_weights(heading: np.ndarray, beta) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Indices ``(i0, i1)`` and weight ``w`` of the periodic linear interpolation at
+    relative headings ``beta`` [rad] on the ascending ``heading`` grid (one heading:
+    itself, weight 0)."""
+    b = np.asarray(beta, float)
+    n = heading.size
+    if n == 1:
+        z = np.zeros(b.shape, int)
+        return z, z, np.zeros(b.shape)
+    wrapped = (b - heading[0]) % (2.0 * np.pi) + heading[0]
+    i0 = np.clip(np.searchsorted(heading, wrapped, side="right") - 1, 0, n - 1)
+    i1 = (i0 + 1) % n
+    h1 = np.where(i1 == 0, heading[0] + 2.0 * np.pi, heading[i1])
+    w = (wrapped - heading[i0]) / (h1 - heading[i0])
+    return i0, i1, w
+
+
+def _full_circle(beta: np.ndarray, values: np.ndarray, mirror: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """Headings wrapped to [-pi, pi), sorted, duplicates dropped; a [0, pi] set mirrored."""
+    b = (np.asarray(beta, float) + np.pi) % (2.0 * np.pi) - np.pi
+    v = values
+    if b.size > 1 and np.all((b >= -1e-9) | (np.abs(b + np.pi) < 1e-9)):
+        # towards [0, pi]: add the mirror images (-beta) of the headings strictly inside
+        inner = (b > 1e-9) & (np.abs(np.abs(b) - np.pi) > 1e-9)
+        b = np.concatenate([b, -b[inner]])
+        v = np.concatenate([v, v[:, inner] * mirror], axis=1)
+    order = np.argsort(b)
+    b, v = b[order], v[:, order]
+    keep = np.concatenate([[True], np.diff(b) > 1e-9])
+    return b[keep], v[:, keep]
+
+
+def excitation_table(ds: xr.Dataset, axisymmetric: bool = False) -> HeadingTable:
+    """The excitation ``X`` [N/m, N m/m] of a database (Capytaine's ``exp(-i omega t)``)
+    over the full circle of headings."""
+    if "excitation_force" not in ds:
+        raise CaseError("the hydrodynamic database has no excitation forces (a WAMIT "
+                        ".3 file or a diffraction solve): waves cannot load the body")
+    x = ds.excitation_force.transpose("omega", "wave_direction", "influenced_dof")
+    w = x.omega.values.astype(float)
+    use = np.isfinite(w) & (w > 0) & np.all(np.isfinite(x.values), axis=(1, 2))
+    b, v = _full_circle(x.wave_direction.values, x.values[use], MIRROR)
+    return HeadingTable(w[use], b, v, axisymmetric)
+
+
+def drift_table(ds: xr.Dataset, axisymmetric: bool = False) -> HeadingTable | None:
+    """The mean drift force per unit amplitude squared [N/m^2, N m/m^2] over the full
+    circle, or None when the database has none."""
+    if "drift_force" not in ds:
+        return None
+    d = ds.drift_force.transpose("omega", "wave_direction", "influenced_dof")
+    w = d.omega.values.astype(float)
+    use = np.isfinite(w) & (w > 0) & np.all(np.isfinite(d.values), axis=(1, 2))
+    b, v = _full_circle(d.wave_direction.values, np.real(d.values[use]), MIRROR)
+    return HeadingTable(w[use], b, v, axisymmetric)

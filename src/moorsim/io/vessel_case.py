@@ -1,0 +1,177 @@
+"""A vessel-in-waves case file (``kind: vessel``) to its frozen model: the hydrodynamic
+database read and derived once (retardation functions, A_inf, the state-space fit;
+cached by the contents of its source files), the rigid body, the sea and the rest."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from ..errors import CaseError
+from ..hydro.database import read_database
+from ..hydro.panel import cached
+from ..hydro.pipeline import derive
+from ..model.case import InitialCondition, SimulationSettings
+from ..model.floating import FloatingBody, VesselCase
+from ..physics import waves as wv
+from .vessel_schema import DOF_NAMES, VesselCaseSpec
+
+DERIVED_FORMAT = 1  # bump when derive() gives other results for the same inputs
+
+
+def base_dir(source: str) -> Path:
+    """The folder relative paths of a case are resolved in: the case file's own, or the
+    bundled cases' package folder."""
+    path = Path(source)
+    if path.is_file():
+        return path.resolve().parent
+    return Path(str(resources.files("moorsim.cases")))
+
+
+def _wamit_files(prefix: Path) -> list[Path]:
+    stem = prefix.with_suffix("") if prefix.suffix == ".1" else prefix
+    files = [stem.with_name(stem.name + s) for s in (".1", ".3", ".hst")]
+    missing = [f.name for f in files[:1] if not f.is_file()]
+    if missing:
+        raise CaseError(f"hydro.wamit: {str(stem)!r} has no {missing[0]} file")
+    return [f for f in files if f.is_file()]
+
+
+def database(spec, source: str) -> xr.Dataset:
+    """The derived database of ``spec.hydro`` (read from the cache when it holds it)."""
+    h = spec.hydro
+    root = base_dir(source)
+    if h.case:
+        from .hydro_case import run_case
+
+        raw = run_case(h.case)[0]
+        files: list[Path] = []
+    else:
+        path = root / (h.wamit or h.database)
+        files = _wamit_files(path) if h.wamit else [path]
+        if not files[0].is_file():
+            raise CaseError(f"hydro.database: {str(path)!r} not found")
+        raw = None
+    options = {"t_max": h.kernel_t_max_s, "dt": h.kernel_dt_s, "err": h.state_space_error,
+               "rho": h.rho_kgpm3, "g": h.g_mps2, "ulen": h.ulen_m, "depth": h.water_depth_m,
+               "fmt": DERIVED_FORMAT}
+    digest = hashlib.sha256(json.dumps(options, sort_keys=True).encode())
+    for f in files:
+        digest.update(f.read_bytes())
+    if raw is not None:
+        digest.update(str(raw.attrs.get("case_hash", "")).encode())
+
+    def compute() -> xr.Dataset:
+        ds = raw if raw is not None else _read(files, h)
+        return derive(ds, h.kernel_t_max_s, h.kernel_dt_s, h.state_space_error)
+
+    return cached(f"derived-{digest.hexdigest()[:20]}", True, None, compute)
+
+
+def _read(files: list[Path], h) -> xr.Dataset:
+    if files[0].suffix == ".1":
+        from .wamit import read_wamit
+
+        return read_wamit(files[0].with_suffix(""), rho=h.rho_kgpm3, g=h.g_mps2,
+                          ulen=h.ulen_m, water_depth=h.water_depth_m)
+    if files[0].suffix == ".nc":
+        try:
+            return read_database(files[0])
+        except Exception:  # a Capytaine NetCDF rather than a moorsim one
+            from .hydro_sources import read_capytaine
+
+            return read_capytaine(files[0])
+    raise CaseError(f"hydro.database: {files[0].name!r}: expected a .nc database")
+
+
+def _diag(values: dict[str, float]) -> np.ndarray:
+    out = np.zeros((6, 6))
+    for name, v in values.items():
+        k = DOF_NAMES.index(name)
+        out[k, k] = float(v)
+    return out
+
+
+def body_of(spec: VesselCaseSpec, db: xr.Dataset) -> FloatingBody:
+    """The rigid body with its database, hydrostatics and damping."""
+    b = spec.body
+    if b.inertia_kgm2 is not None:
+        inertia = np.diag(b.inertia_kgm2)
+    else:
+        inertia = np.diag(b.mass_kg * np.asarray(b.radii_of_gyration_m) ** 2)
+    c = db.hydrostatic_stiffness.transpose("influenced_dof", "radiating_dof").values.copy()
+    for name, v in (b.hydrostatics or {}).items():
+        k = DOF_NAMES.index(name)
+        c[k, :], c[:, k] = 0.0, 0.0
+        c[k, k] = float(v)
+    quad = np.zeros(6)
+    for name, v in b.quadratic_damping.items():
+        quad[DOF_NAMES.index(name)] = float(v)
+    fixed = tuple(d in b.fixed for d in DOF_NAMES)
+    return FloatingBody(spec.name, float(b.mass_kg), inertia, np.asarray(b.cog_m, float),
+                        db, c, _diag(b.linear_damping), quad, fixed, spec.hydro.axisymmetric)
+
+
+def spectrum_of(spec: VesselCaseSpec):
+    """The case's wave spectrum ``S(omega)`` [m^2 s/rad] as a function, or None (calm
+    water or a regular wave)."""
+    w = spec.waves
+    if w is None or w.spectrum == "regular":
+        return None
+    return {
+        "jonswap": lambda x: wv.jonswap(x, w.hs_m, w.tp_s, w.gamma),
+        "pierson-moskowitz": lambda x: wv.pierson_moskowitz(x, w.hs_m, w.tp_s),
+        "ochi-hubble": lambda x: wv.ochi_hubble(x, *w.ochi_hubble),
+        "table": lambda x: wv.table_spectrum(*np.asarray(w.table, float).T)(x)}[w.spectrum]
+
+
+def waves_of(spec: VesselCaseSpec, db: xr.Dataset):
+    """The regular components of the case's sea (None: calm water)."""
+    w = spec.waves
+    if w is None:
+        return None
+    depth, g = float(db.attrs.get("water_depth", math.inf)), float(db.attrs.get("g", wv.G))
+    beta = math.radians(w.direction_deg)
+    if w.spectrum == "regular":
+        return wv.regular(w.height_m, w.period_s, beta, math.radians(w.phase_deg), depth, g,
+                          w.ramp_s)
+    lo, hi = w.omega_range_radps
+    return wv.irregular(spectrum_of(spec), w.n_components, lo, hi, w.seed, beta,
+                        w.spreading_s, w.n_directions, w.discretisation, depth, g, w.ramp_s)
+
+
+def to_vessel(spec: VesselCaseSpec, source: str) -> VesselCase:
+    """The frozen model of a vessel case."""
+    db = database(spec, source)
+    sim = spec.simulation
+    ini = sim.initial
+    initial = InitialCondition(from_equilibrium=1, dx_m=ini.dx_m, dy_m=ini.dy_m,
+                               dz_m=ini.dz_m, droll_rad=math.radians(ini.droll_deg),
+                               dpitch_rad=math.radians(ini.dpitch_deg),
+                               dpsi_rad=math.radians(ini.dpsi_deg))
+    settings = SimulationSettings(t_end_s=sim.t_end_s, initial=initial, rtol=sim.rtol,
+                                  output_step_s=sim.output_step_s,
+                                  time_step_s=sim.time_step_s,
+                                  statistics_skip_s=sim.statistics_skip_s)
+    point = tuple(spec.waves.point_m) if spec.waves and spec.waves.point_m else None
+    m = spec.mooring
+    lines = None
+    if m.lines:
+        from .mooring_case import mooring_lines
+
+        lines = mooring_lines(m.depth_m, m.line_types, m.lines,
+                              rho=float(db.attrs.get("rho", 1025.0)),
+                              g=float(db.attrs.get("g", wv.G)))
+    return VesselCase(spec.name, body_of(spec, db), waves_of(spec, db), spec.radiation,
+                      spec.hydro.kernel_t_max_s, mooring=lines, trim=m.trim,
+                      mooring_stiffness=_diag(m.stiffness),
+                      current_speed_mps=spec.current.speed_mps,
+                      current_direction_rad=math.radians(spec.current.direction_deg),
+                      length_m=spec.body.length_m, wave_point_m=point, simulation=settings,
+                      method=sim.method, spec=spec)

@@ -1,0 +1,61 @@
+"""First-order wave excitation of regular components on a body that moves and turns:
+the compiled hot loop of the wave time domain.
+
+For component ``j`` at relative heading ``beta_j - psi`` the excitation per unit
+amplitude ``X_j`` (body axes) is interpolated linearly between the tabulated headings
+(periodic), or, for an axisymmetric body tabulated at one heading ``h0``, turned from it
+(the horizontal force and the roll-pitch moment rotate by ``beta_j - psi - h0``). The
+force is ``Re(sum_j X_j a_j exp(i (phi_j + k_j (x cos beta_j + y sin beta_j) - omega_j t)))``
+times the ramp (conventions in :mod:`moorsim.physics.waves`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+
+@numba.njit(cache=True)
+def _bracket(heading, rel: float):
+    """Periodic linear interpolation on the ascending ``heading``: (i0, i1, weight)."""
+    nh = heading.size
+    two_pi = 2.0 * math.pi
+    wr = (rel - heading[0]) % two_pi + heading[0]
+    i0 = 0
+    while i0 + 1 < nh and heading[i0 + 1] <= wr:
+        i0 += 1
+    i1 = (i0 + 1) % nh
+    h1 = heading[i1] if i1 != 0 else heading[0] + two_pi
+    return i0, i1, (wr - heading[i0]) / (h1 - heading[i0])
+
+
+@numba.njit(cache=True)
+def excitation(t: float, x: float, y: float, psi: float, omega, amp, k, beta, phase,
+               table, heading, axisymmetric: bool, ramp: float) -> np.ndarray:
+    """The wave force (6,) [N, N m] in body axes; ``table`` (n, n_heading, 6) complex is
+    the excitation of each component at the tabulated ``heading`` values (ascending, in
+    [-pi, pi))."""
+    out = np.zeros(6)
+    v = np.zeros(6)
+    for j in range(omega.size):
+        rel = beta[j] - psi
+        ph = phase[j] + k[j] * (x * math.cos(beta[j]) + y * math.sin(beta[j])) - omega[j] * t
+        ca, sa = amp[j] * math.cos(ph), amp[j] * math.sin(ph)
+        if axisymmetric or heading.size == 1:
+            for d in range(6):
+                v[d] = table[j, 0, d].real * ca - table[j, 0, d].imag * sa
+            if axisymmetric:
+                turn = rel - heading[0]
+                c, s = math.cos(turn), math.sin(turn)
+                v[0], v[1] = c * v[0] - s * v[1], s * v[0] + c * v[1]
+                v[3], v[4] = c * v[3] - s * v[4], s * v[3] + c * v[4]
+        else:
+            i0, i1, w = _bracket(heading, rel)
+            for d in range(6):
+                z = (1.0 - w) * table[j, i0, d] + w * table[j, i1, d]
+                v[d] = z.real * ca - z.imag * sa
+        for d in range(6):
+            out[d] += v[d]
+    return out * ramp

@@ -1,0 +1,239 @@
+"""A vessel in waves: the 6-DOF Cummins equation on the one System interface.
+
+State: ``x, y, z, roll, pitch, psi`` (earth position of the reference point, heave up
+from rest, small roll and pitch, heading: any angle) and body-axis velocities
+``u, v, w, p, q, r`` (``u, v`` relative to the water, as in every moorsim system), then
+the radiation states of the state-space fit. The equation, in body axes,
+
+    (M + A_inf) nu' = - C_RB(nu) nu - mu - C eta + F_waves + F_drift + F_current
+                      + F_wind + F_viscous + F_mooring + F_steady
+
+with ``mu = C_r z_r``, ``z_r' = A_r z_r + B_r nu`` (state space) or ``mu`` the direct
+convolution of K(t) with the velocity history (held by the fixed-step memory integrator
+of :mod:`moorsim.numerics.memory`). ``eta`` = (0, 0, z, roll, pitch, 0): the horizontal
+motions have no hydrostatic restoring and may be large (weathervaning, drift); the wave
+loads are taken at the instantaneous heading relative to each wave component and at the
+displaced horizontal position (the phase of the wave there), so a vessel that turns or
+drifts meets the waves as they are where it is. ``C_RB`` holds the horizontal
+rigid-body terms ``m v r`` and ``-m u r`` (the slow-motion models' terms); the rest of
+the small-angle coupling is neglected. Details and assumptions: docs/wave-time-domain.md.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..conventions import POSITIONS6, VELOCITIES6
+from ..errors import CaseError
+from ..hydro.transfer import excitation_table, kernel, radiation_state_space
+from ..lines.statics6 import mooring_load6
+from ..model.floating import VesselCase
+from ..physics.wave_loads import excitation
+from .base import BaseSystem, Guess, Output
+
+
+class VesselSystem(BaseSystem):
+    """The Cummins equation of a :class:`~moorsim.model.floating.VesselCase`."""
+
+    def __init__(self, case: VesselCase) -> None:
+        self.case = case
+        self.name = case.name
+        body = case.body
+        self._ss = (radiation_state_space(body.database, dofs=body.free)
+                    if case.radiation == "state-space" else None)
+        nr = 0 if self._ss is None else self._ss.order
+        self.state_names = (*POSITIONS6, *VELOCITIES6, *(f"rad{k + 1}" for k in range(nr)))
+        self.param_names = ("current_speed", "current_direction", "wind_speed",
+                            "wind_direction", "steady_fx", "steady_fy", "steady_mz",
+                            "wave_scale")
+        self.p0 = np.array([case.current_speed_mps, case.current_direction_rad,
+                            case.wind_speed_mps, case.wind_direction_rad, *case.steady_load,
+                            1.0], float)
+        self.length_m = case.length_m
+        self._fast = {}
+        self._mass = body.rigid_mass() + body.added_mass_inf()
+        self._free = body.free
+        self._fixed = np.flatnonzero(np.asarray(body.fixed, bool))
+        self._minv = np.linalg.inv(self._mass[np.ix_(self._free, self._free)])
+        self._c = np.asarray(body.hydrostatics, float)
+        self._bl = np.asarray(body.linear_damping, float)
+        self._bq = np.asarray(body.quadratic_damping, float)
+        self._trim = np.zeros(6)
+        if case.mooring is not None and case.trim:  # ballast balances the lines at rest
+            self._trim[2:5] = -mooring_load6(case.mooring, np.zeros(6))[2:5]
+        self._waves(case)
+
+    def _waves(self, case: VesselCase) -> None:
+        """Per-component excitation over the heading grid, computed once."""
+        w = case.waves
+        self._xc = None
+        if w is None or w.size == 0:
+            return
+        table = excitation_table(case.body.database, case.body.axisymmetric)
+        if table.heading.size == 1 and not case.body.axisymmetric:
+            spread = np.ptp(np.concatenate([w.direction, [table.heading[0]]]))
+            if spread > 1e-9 or case.hull_loads is not None:
+                raise CaseError(f"case {case.name!r}: the database has one wave heading; "
+                                "set body.axisymmetric: true for a body whose loads do not "
+                                "depend on the heading, or give a database of headings")
+        lo, hi = table.omega[0], table.omega[-1]
+        out = (w.omega < lo) | (w.omega > hi)
+        if out.any():
+            raise CaseError(f"case {case.name!r}: {int(out.sum())} wave components lie "
+                            f"outside the database's frequencies {lo:.4g}-{hi:.4g} rad/s; "
+                            "narrow waves.omega_range_radps")
+        self._table = table
+        self._xc = table.at_frequencies(w.omega)  # (n, n_heading, 6)
+
+    # -- loads --------------------------------------------------------------------------
+    def wave_force(self, t: float, x: float, y: float, psi: float) -> np.ndarray:
+        """First-order wave excitation (6,) [N, N m] in body axes at time ``t`` [s] on
+        the body at earth (x, y) with heading ``psi`` (compiled:
+        :func:`moorsim.physics.wave_loads.excitation`)."""
+        w = self.case.waves
+        if self._xc is None:
+            return np.zeros(6)
+        ramp = 1.0 if t >= w.ramp_s else float(w.ramp(t))
+        return excitation(float(t), float(x), float(y), float(psi), w.omega, w.amplitude,
+                          w.wavenumber, w.direction, w.phase, self._xc,
+                          self._table.heading, self.case.body.axisymmetric, ramp)
+
+    def _horizontal(self, pos: np.ndarray, pv) -> np.ndarray:
+        """Mooring lines (6-DOF fairlead loads, earth axes, turned into body axes by the
+        heading), the linear mooring spring and the steady load as body-axis loads (6,)."""
+        psi = pos[5]
+        c, s = np.cos(psi), np.sin(psi)
+        f = -self.case.mooring_stiffness @ pos
+        f[0] += pv["steady_fx"]
+        f[1] += pv["steady_fy"]
+        f[5] += pv["steady_mz"]
+        if self.case.mooring is not None:
+            f += mooring_load6(self.case.mooring, pos) + self._trim
+        out = f.copy()
+        out[0], out[1] = c * f[0] + s * f[1], -s * f[0] + c * f[1]
+        out[3], out[4] = c * f[3] + s * f[4], -s * f[3] + c * f[4]
+        return out
+
+    def _current_wind(self, nu: np.ndarray, psi: float, pv) -> np.ndarray:
+        out = np.zeros(6)
+        model = self.case.hull_loads
+        if model is not None:
+            out[[0, 1, 5]] += np.asarray(model.loads(-nu[0], -nu[1], nu[5]), float)
+        if self.case.wind_model is not None and pv["wind_speed"] != 0.0:
+            out[[0, 1, 5]] += np.asarray(self.case.wind_model.loads(
+                pv["wind_speed"], pv["wind_direction"], psi), float)
+        return out
+
+    def forces(self, t: float, y: np.ndarray, pv, mu: np.ndarray) -> np.ndarray:
+        """Every load but inertia (6,) [N, N m], body axes, with radiation force ``mu``."""
+        pos, nu = y[:6], y[6:12]
+        eta = np.array([0.0, 0.0, pos[2], pos[3], pos[4], 0.0])
+        f = -self._c @ eta - mu - self._bl @ nu - self._bq * np.abs(nu) * nu
+        m = self.case.body.mass_kg
+        f[0] += m * nu[1] * nu[5]
+        f[1] -= m * nu[0] * nu[5]
+        f += self._horizontal(pos, pv) + self._current_wind(nu, pos[5], pv)
+        if pv["wave_scale"] != 0.0:
+            f += pv["wave_scale"] * self.wave_force(t, pos[0], pos[1], pos[5])
+        return f
+
+    # -- the one signature --------------------------------------------------------------
+    def rhs(self, t, y, p=None, mu=None):
+        """Time derivative of the state; ``mu`` (6,): the radiation memory force from a
+        convolution (else the state-space states give it; zero without either)."""
+        y = np.asarray(y, float)
+        pv = self.params(p)
+        nu = y[6:12]
+        zr = y[12:]
+        if mu is None:
+            mu = self._ss.C @ zr if self._ss is not None else np.zeros(6)
+        psi = y[5]
+        c, s = np.cos(psi), np.sin(psi)
+        rel = pv["current_direction"] - psi
+        cu = pv["current_speed"] * np.cos(rel)
+        cv = pv["current_speed"] * np.sin(rel)
+        dy = np.zeros_like(y)
+        dy[0] = c * (nu[0] + cu) - s * (nu[1] + cv)
+        dy[1] = s * (nu[0] + cu) + c * (nu[1] + cv)
+        dy[2:6] = nu[2:6]
+        dy[6 + self._free] = self._minv @ self.forces(t, y, pv, mu)[self._free]
+        dy[self._fixed] = 0.0
+        if self._ss is not None:
+            dy[12:] = self._ss.A @ zr + self._ss.B @ nu
+        return dy
+
+    def residual(self, x, p=None):
+        """The state derivative in calm water (waves off, mean loads on)."""
+        return self.rhs(0.0, x, {**self.params(p), "wave_scale": 0.0})
+
+    def jacobian(self, x, p=None, method: str = "central") -> np.ndarray:
+        """d rhs / d y in calm water by central differences (state-scaled steps)."""
+        x = np.asarray(x, float)
+        steps = 1e-6 * self.state_scales(p)
+        jac = np.empty((x.size, x.size))
+        for k in range(x.size):
+            dx = np.zeros(x.size)
+            dx[k] = steps[k]
+            jac[:, k] = (self.residual(x + dx, p) - self.residual(x - dx, p)) / (2 * steps[k])
+        return jac
+
+    def state_scales(self, p=None) -> np.ndarray:
+        """L for horizontal positions, 1 m / 0.1 rad for heave / roll and pitch, velocities
+        over 10 s, radiation states 1."""
+        big_l = self.length_m
+        pos = np.array([big_l, big_l, 1.0, 0.1, 0.1, 1.0])
+        return np.concatenate([pos, pos / 10.0, np.ones(len(self.state_names) - 12)])
+
+    # -- memory (convolution) -----------------------------------------------------------
+    def memory_kernel(self, dt: float) -> np.ndarray | None:
+        """K(t) (n, 6, 6) sampled every ``dt`` [s] for the convolution integrator, or
+        None with the state-space radiation."""
+        if self.case.radiation != "convolution":
+            return None
+        k = kernel(self.case.body.database, dt, self.case.kernel_t_max_s)
+        fixed = np.asarray(self.case.body.fixed, bool)
+        k[:, :, fixed] = 0.0
+        return k
+
+    # -- hooks --------------------------------------------------------------------------
+    def time_scale(self, p=None) -> float:
+        """1 s: wave-frequency results are given in seconds."""
+        return 1.0
+
+    def output_step(self, p=None) -> float:
+        """0.1 s."""
+        return 0.1
+
+    def integrator(self) -> str:
+        """The case's integrator (fixed-step RK4 by default; the convolution needs it)."""
+        return self.case.method
+
+    def forced(self) -> bool:
+        """True in waves: a simulation's verdict is then its statistics."""
+        return self._xc is not None
+
+    def equilibrium_guesses(self, p=None) -> list[Guess]:
+        """The rest position at the origin."""
+        return [Guess(np.zeros(len(self.state_names)))]
+
+    def outputs(self, y, p=None) -> dict[str, Output]:
+        """Wave elevation at the reference point's earth position (and at the case's
+        ``wave_point_m``) [m], and the positions over the length scale."""
+        y = np.asarray(y, float)
+        out = {"x_L": Output(y[0] / self.length_m, "1", "x over the length scale"),
+               "y_L": Output(y[1] / self.length_m, "1", "y over the length scale")}
+        return out
+
+    def time_outputs(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
+        """Wave elevation along a run: at the body (its earth position) and at the case's
+        fixed point (if given) [m]."""
+        w = self.case.waves
+        if w is None:
+            return {}
+        at_body = np.array([w.elevation(ti, yi[0], yi[1])[0] for ti, yi in zip(t, y,
+                                                                                 strict=True)])
+        out = {"wave_elevation": Output(at_body, "m", "wave elevation at the body")}
+        if self.case.wave_point_m is not None:
+            out["wave_elevation_point"] = Output(w.elevation(t, *self.case.wave_point_m), "m",
+                                                 "wave elevation at the case's wave point")
+        return out
