@@ -26,8 +26,15 @@ def done_mask(output: Path) -> np.ndarray:
     return zarr.open_group(store_path(output), mode="r")["done"][...]
 
 
-def done_chunks(output: Path) -> dict[str, int]:
-    """The ``done`` chunk files of the sweep at ``output``: relative path to mtime (ns)."""
-    root = store_path(output) / "done" / "c"
-    return {str(p.relative_to(root)): p.stat().st_mtime_ns
-            for p in root.rglob("*") if p.is_file()}
+def done_chunks(output: Path) -> dict[int, tuple]:
+    """The points marked done in the Zarr store of the sweep at ``output``: flat index to
+    what is stored for it (every float field and the status), to tell a point that was
+    kept from one that was computed again (a rerun writes NaN-free values afresh only
+    for the points it computes)."""
+    group = zarr.open_group(store_path(output), mode="r")
+    done = np.asarray(group["done"][...]).ravel() == 1
+    names = [k for k in group.array_keys() if k not in ("done", "message")
+             and group[k].ndim == group["done"].ndim]
+    values = {k: np.asarray(group[k][...]).ravel() for k in names}
+    return {int(i): tuple(str(values[k][i]) for k in sorted(values))
+            for i in np.flatnonzero(done)}

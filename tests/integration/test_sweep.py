@@ -77,8 +77,8 @@ def test_store_is_the_result_dataset(local, local_out):
         ds = ds.load()
     assert _same(ds, local) and (ds.message.values == local.message.values).all()
     assert (ds.done.values == 1).all()
-    assert ds.done.encoding["chunks"] == (1, 1)  # one done flag file per point
-    assert ds.psi_1.encoding["chunks"] == (1, 3)  # values in blocks along the last key
+    # values and done flags in blocks along the last key (few files per flush)
+    assert ds.done.encoding["chunks"] == (1, 3) and ds.psi_1.encoding["chunks"] == (1, 3)
 
 
 def test_resume_after_interruption(tmp_path, local):
@@ -159,6 +159,10 @@ def test_dask_cluster_matches_local_and_survives_a_killed_worker(tmp_path, local
     with pytest.raises(KeyboardInterrupt):  # stopped here, resumed on the cluster
         sweep(CASE, PARAMS, resumed, point_function=_counting([], fail_after=4))
     first = done_chunks(resumed)
+    group = zarr.open_group(store_path(resumed), mode="r+")
+    kept = np.flatnonzero(np.asarray(group["done"][...]).ravel() == 1)
+    for i in kept:  # a mark a recomputed point would overwrite
+        group["message"][np.unravel_index(i, group["done"].shape)] = "kept"
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
@@ -168,7 +172,9 @@ def test_dask_cluster_matches_local_and_survives_a_killed_worker(tmp_path, local
                        point_function=die_once)
         by_address = sweep(CASE, PARAMS, resumed, scheduler=cluster.scheduler_address)
     after = done_chunks(resumed)
-    assert len(after) == 9 and all(after[k] == v for k, v in first.items())  # not redone
+    assert len(after) == 9 and all(after[k] == v for k, v in first.items())
+    assert len(kept) == 4 and all(by_address.message.values.ravel()[i] == "kept"
+                                  for i in kept)  # the points done before were not redone
     assert _same(by_address, local)
     assert (tmp_path / "killed.txt").exists()  # a worker really died mid-sweep
     assert _same(killed, local)

@@ -9,9 +9,9 @@ the NetCDF ``output`` (``out/x_sweep.nc`` gives ``out/x_sweep.nc.zarr``; see
   first equilibrium's positions and scalar outputs, the limit-cycle period), ``status`` and
   ``message`` (variable-length
   UTF-8 strings) and ``done`` (int8, 1 once the point is complete), all over the grid
-  dimensions (the case keys, in the order given). ``done`` has chunks of 1 along each
-  dimension (one chunk file per point); the values and texts have blocks of up to
-  :data:`BLOCK` points along the last dimension, so a flush writes few files;
+  dimensions (the case keys, in the order given), in blocks of up to :data:`BLOCK`
+  points along the last dimension (one chunk file per block and array), so a flush
+  writes few files;
 * one float64 coordinate array per key (its values); the provenance and, in the attribute
   ``sweep_identity`` (JSON), what the store was made for: case, case hash (with the base
   overrides applied), analysis, keys, values and fields.
@@ -146,11 +146,11 @@ def _create(path: Path, params: dict[str, np.ndarray], attrs: dict[str, str],
     grid = {"shape": shape, "dimension_names": dims,
             "chunks": (1,) * (len(dims) - 1) + (min(shape[-1], BLOCK),)}
     for name in names:
-        group.create_array(name, dtype="float64", fill_value=np.nan, **grid)
+        group.create_array(name, dtype="float64", fill_value=np.nan, compressors=None,
+                           **grid)
     for name in TEXTS:
         group.create_array(name, dtype=str, fill_value="", **grid)
-    group.create_array("done", dtype="int8", fill_value=0, compressors=None,
-                       **(grid | {"chunks": (1,) * len(dims)}))
+    group.create_array("done", dtype="int8", fill_value=0, compressors=None, **grid)
     os.replace(tmp, path)
 
 
