@@ -5,7 +5,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import yaml
 from pydantic import ValidationError
 
 from .errors import CaseError
@@ -23,7 +22,7 @@ def parse_initial(text: str):
         if "=" not in item:
             raise CaseError(f"--initial {text!r}: expected key=value pairs separated by ','")
         key, value = item.split("=", 1)
-        fields[key.strip()] = yaml.safe_load(value)
+        fields[key.strip()] = casefile.load_yaml(value, f"--initial {key.strip()}")
     try:
         spec = InitialSpec.model_validate(fields)
     except ValidationError as err:

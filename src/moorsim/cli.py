@@ -23,6 +23,11 @@ from .io import casefile, registry
 from .io.results import read_dataset, write_dataset
 from .results.records import equilibrium_records
 
+try:  # typer >= 0.20 carries its own copy of click
+    from typer._click import exceptions as click_errors
+except ImportError:  # pragma: no cover - older typer on click
+    from click import exceptions as click_errors
+
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="moorsim: statics, stability and dynamics of moored vessels.")
 out = Console(width=None if sys.stdout.isatty() else 200)
@@ -540,7 +545,16 @@ def hydro(source: Annotated[str, typer.Argument(
           cache: Annotated[Path | None, typer.Option(
               help="panel-method cache folder (default ~/.cache/moorsim/hydro)")] = None,
           t_max: Annotated[float | None, typer.Option(
-              help="imported data: last time of K(t) [s] (cases: retardation.t_max_s)")] = None
+              help="imported data: last time of K(t) [s] (cases: retardation.t_max_s)")] = None,
+          rho: Annotated[float | None, typer.Option(
+              help="WAMIT files: water density [kg/m^3] (default: the run's files, else "
+                   "1025)")] = None,
+          g: Annotated[float | None, typer.Option(
+              help="WAMIT files: gravity [m/s^2] (default: the run's files, else "
+                   "9.80665)")] = None,
+          ulen: Annotated[float | None, typer.Option(
+              help="WAMIT files: length scale ULEN [m] (default: the run's files, else "
+                   "1)")] = None
           ) -> None:
     """A frequency-domain hydrodynamic database: radiation, diffraction and hydrostatics
     (Capytaine, or imported), retardation functions, infinite-frequency added mass, its
@@ -550,7 +564,8 @@ def hydro(source: Annotated[str, typer.Argument(
     from .plot import plot_dataset
 
     with _progress(f"hydrodynamic database: {source}", counted=True) as update:
-        ds, name = database_from(source, set_, cache, t_max, update)
+        ds, name = database_from(source, set_, cache, t_max, update, rho=rho, g=g,
+                                 ulen=ulen)
     path = output or api.default_output(name, "hydro")
     write_database(ds, path)
     for png in plot_dataset(ds, path):
@@ -591,14 +606,61 @@ def demo(out_dir: Annotated[Path, typer.Option("--out", help="output folder")] =
     run_demo(out_dir, out, _with_progress)
 
 
+NUMERICAL = (ArithmeticError, np.linalg.LinAlgError, RecursionError)
+
+
+def _where(tb) -> str:
+    """``module.function`` of the innermost moorsim frame of a traceback."""
+    where = "moorsim"
+    while tb is not None:
+        module = tb.tb_frame.f_globals.get("__name__", "")
+        if module.startswith("moorsim"):
+            where = f"{module}.{tb.tb_frame.f_code.co_name}"
+        tb = tb.tb_next
+    return where
+
+
+def _fail(message: str) -> None:
+    """Print ``error: message`` on one line of stderr and exit 2."""
+    sys.stderr.write(f"error: {' '.join(str(message).split())}\n")
+    sys.exit(2)
+
+
+def _usage_error(e) -> None:
+    """A command-line usage error (unknown option, missing argument) as one line."""
+    if isinstance(e, click_errors.NoArgsIsHelpError):
+        e.show()  # bare 'moorsim': the help text
+        sys.exit(e.exit_code)
+    path = e.ctx.command_path if e.ctx is not None else "moorsim"
+    _fail(f"{e.format_message()} (see '{path} --help')")
+
+
 def main() -> None:
-    """Console entry point: user errors print one line and exit 2."""
+    """Console entry point: user errors print one line and exit 2; so do numerical
+    failures an out-of-range input causes (naming where they happened)."""
     logging.basicConfig(level=logging.WARNING, format="warning: %(message)s")
     try:
-        app()
+        code = app(standalone_mode=False)
     except MoorsimError as e:
-        sys.stderr.write(f"error: {' '.join(str(e).split())}\n")
-        sys.exit(2)
+        _fail(str(e))
+    except click_errors.UsageError as e:
+        _usage_error(e)
+    except click_errors.ClickException as e:
+        _fail(e.format_message())
+    except typer.Abort:
+        _fail("aborted")
+    except NUMERICAL as e:
+        _fail(f"numerical failure in {_where(e.__traceback__)} ({type(e).__name__}: {e}): "
+              "an input is out of the range the model can solve; check the case's values "
+              "against 'moorsim cases --fields'")
+    except ValueError as e:
+        if "math domain error" not in str(e):
+            raise
+        _fail(f"numerical failure in {_where(e.__traceback__)} (math domain error): an "
+              "input is out of range; check the case's values against 'moorsim cases "
+              "--fields'")
+    if isinstance(code, int) and code:
+        sys.exit(code)
 
 
 if __name__ == "__main__":  # pragma: no cover

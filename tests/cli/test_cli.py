@@ -48,6 +48,25 @@ def test_equilibria_table_and_set_override():
     res = run("equilibria", "bernitsas1986-spm3", "--set", "current.direction_deg=195")
     assert res.returncode == 0, res.stderr
     assert "equilibria" in res.stdout
+    # the override must act, and act as the physics says: turning the current by 15 deg
+    # turns every equilibrium about the terminal by 15 deg (positions and heading) and
+    # leaves line lengths and tensions as they were
+    base = json.loads(run("equilibria", "bernitsas1986-spm3", "--format", "json").stdout)
+    res = run("equilibria", "bernitsas1986-spm3", "--set", "current.direction_deg=195",
+              "--format", "json")
+    assert res.returncode == 0, res.stderr
+    turned = json.loads(res.stdout)["equilibria"]
+    assert len(turned) == len(base["equilibria"]) == 3
+    a = np.radians(15.0)
+    rot = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
+    for eq in base["equilibria"]:
+        xy = rot @ np.array([eq["x_m"], eq["y_m"]])
+        match = min(turned, key=lambda e: abs(e["psi_rad"] - eq["psi_rad"] - a))
+        assert match["psi_rad"] == pytest.approx(eq["psi_rad"] + a, abs=1e-9)
+        assert (match["x_m"], match["y_m"]) == pytest.approx(tuple(xy), abs=1e-6)
+        assert match["tension_N"] == pytest.approx(eq["tension_N"], rel=1e-9)
+        assert match["line_length_m"] == pytest.approx(eq["line_length_m"], rel=1e-12)
+        assert abs(match["x_m"] - eq["x_m"]) > 1.0  # really moved
 
 
 @pytest.mark.parametrize("args,fragment", [

@@ -38,7 +38,15 @@ def test_small_barge_case_end_to_end_and_cached(tmp_path):
     b = ds.radiation_damping.sel(radiating_dof="Heave", influenced_dof="Heave").values
     assert np.all(a > 0) and np.all(b[:-1] > 0)
     assert {"retardation", "added_mass_inf", "ss_A", "consistency_damping"} <= set(ds)
-    assert np.all(ds.ss_stable.values >= 0)  # every fitted pair stable (or not fitted)
+    # every pair's state-space model stable: the flag is 1 (0 would be an unstable fit,
+    # -1 "not applicable"; an unfitted pair, order 0, is trivially stable and flagged 1),
+    # and independently of the flag every stored A has all its eigenvalues in Re < 0
+    assert np.all(ds.ss_stable.values == 1)
+    order = ds.ss_order.values
+    assert order.max() > 0  # at least the diagonal was fitted, so the check is not empty
+    for i, j in zip(*np.nonzero(order), strict=True):
+        n = int(order[i, j])
+        assert np.linalg.eigvals(ds.ss_A.values[i, j, :n, :n]).real.max() < 0, (i, j)
     t0 = time.perf_counter()
     again, _ = run_case("hydro-barge", SMALL, tmp_path)
     second = time.perf_counter() - t0

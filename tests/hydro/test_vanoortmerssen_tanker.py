@@ -28,6 +28,8 @@ THESIS_K = {"Surge": [446.2, 300.5, 31.2, -112.8, -114.6, -86.23],
 TABLE_4_2 = {"Surge": 0.033, "Sway": 0.505, "Heave": 3.741, "Roll": 1.42e-3,
              "Pitch": 0.158, "Yaw": 0.045}
 TONF = 9806.65
+# measured K_ii(0) of the placeholder hull over the thesis' (regression snapshot)
+K0_RATIO = {"Surge": 1.69, "Sway": 1.23, "Heave": 0.77, "Roll": 1.19, "Pitch": 0.56}
 
 
 @pytest.fixture(scope="module")
@@ -44,16 +46,32 @@ def test_heave_constant_added_mass_matches_table_4_2(tanker):
     a = tanker.added_mass_inf
     rho_v = 1025.0 * 235_000.0
     heave = float(a.sel(influenced_dof="Heave", radiating_dof="Heave")) / rho_v
-    assert heave == pytest.approx(TABLE_4_2["Heave"], rel=0.03)  # measured 3.665 (-2.0 %)
-    # the others differ with the hull form; measured ratios to Table 4.2: surge 0.77,
-    # sway 0.80, roll 0.78, pitch 1.15, yaw 0.62 -- all the same order of magnitude
+    # PREDICTED, with a placeholder hull: measured 3.665 (-2.0 %), enforced 3 %
+    assert heave == pytest.approx(TABLE_4_2["Heave"], rel=0.03)
+
+
+def test_regression_snapshot_placeholder_hull_other_added_masses(tanker):
+    # REGRESSION SNAPSHOT of the placeholder hull, NOT a reproduction of Table 4.2: the
+    # other terms differ with the hull form; measured ratios to Table 4.2: surge 0.77,
+    # sway 0.80, roll 0.78, pitch 1.15, yaw 0.62 -- all the same order of magnitude, and
+    # the old +-50 % band would pass a wrong hull as well (a realistic hull is left to
+    # do); held here to the measured ratios +-0.03, as a snapshot of this hull
+    measured = {"Surge": 0.77, "Sway": 0.80, "Heave": 0.98, "Roll": 0.78, "Pitch": 1.15,
+                "Yaw": 0.62}
+    a = tanker.added_mass_inf
+    rho_v = 1025.0 * 235_000.0
     for dof, value in TABLE_4_2.items():
         scale = rho_v * (1.0 if dof in ("Surge", "Sway", "Heave") else 310.0**2)
         ratio = float(a.sel(influenced_dof=dof, radiating_dof=dof)) / scale / value
         assert 0.5 < ratio < 1.5, dof
+        assert ratio == pytest.approx(measured[dof], abs=0.03), (dof, ratio)
 
 
-def test_retardation_functions_have_the_thesis_shape(tanker):
+def test_regression_snapshot_placeholder_hull_retardation_shape(tanker):
+    # REGRESSION SNAPSHOT of the placeholder hull, NOT a reproduction of the thesis'
+    # K11-K55: the correlation over 0-5 s and K(0) within 0.4-2.0 x also pass for the
+    # thesis' own curves with time scaled by 0.6 or 1.5, so they cannot tell a wrong hull
+    # from a right one (issue 13, item 5: a realistic hull and an error norm are to do)
     for dof, thesis in THESIS_K.items():
         k = tanker.retardation.sel(influenced_dof=dof, radiating_dof=dof)
         ours = np.interp(THESIS_T, k.time.values, k.values)
@@ -63,6 +81,8 @@ def test_retardation_functions_have_the_thesis_shape(tanker):
         # (0.05-1.2 rad/s, the tail beyond it extrapolated) set the peak
         assert np.corrcoef(ours, ref)[0, 1] > 0.9, dof
         assert 0.4 < ours[0] / ref[0] < 2.0, dof
+        # the snapshot proper: this hull's K(0) ratios to the thesis, +-5 %
+        assert ours[0] / ref[0] == pytest.approx(K0_RATIO[dof], rel=0.05), dof
         lobe = k.sel(time=slice(1.5, 8.0)).values
         assert lobe.min() < -0.05 * ours[0], dof  # the negative lobe after the peak
 

@@ -144,8 +144,31 @@ def test_failed_point_is_recorded_not_fatal(tmp_path):
     with pytest.raises(CaseError):  # a key that exists, but the first value is invalid
         sweep(CASE, params, tmp_path / "s.nc")
     assert not store_path(tmp_path / "s.nc").exists()  # refused before making a store
-    ds = sweep(CASE, {"hawser.working_length_m": np.array([58.3875, 60.0])}, tmp_path / "t.nc")
-    assert (ds.status.values == "ok").all()
+    # the first point is valid (the sweep starts), the middle one fails inside run_point
+    # (its case field is refused at the point), the last one must still be computed
+    out = tmp_path / "t.nc"
+    lengths = np.array([58.3875, -5.0, 60.0])
+    ds = sweep(CASE, {"hawser.working_length_m": lengths}, out)
+    assert ds.status.values.tolist() == ["ok", "error", "ok"]
+    message = str(ds.message.values[1])
+    assert "hawser.working_length_m" in message and "-5.0" in message
+    assert "\n" not in message
+    assert ds.message.values[0] == "" and ds.message.values[2] == ""
+    for v in VARS:  # a failed point holds NaN in every field; its neighbours hold values
+        assert np.isnan(ds[v].values[1]), v
+        assert np.isfinite(ds[v].values[[0, 2]]).all(), v
+    assert ds.n_equilibria.values[[0, 2]].tolist() == [3.0, 3.0]
+    # the point after the failure is the same as in a sweep without the failed point
+    good = sweep(CASE, {"hawser.working_length_m": lengths[[0, 2]]}, tmp_path / "g.nc")
+    for v in VARS:
+        assert np.array_equal(ds[v].values[[0, 2]], good[v].values)
+    # the failure is stored as a finished point: a rerun recomputes nothing
+    assert done_mask(out).tolist() == [1, 1, 1]
+    calls = []
+    again = sweep(CASE, {"hawser.working_length_m": lengths}, out,
+                  point_function=_counting(calls))
+    assert calls == [] and again.status.values.tolist() == ["ok", "error", "ok"]
+    assert str(again.message.values[1]) == message
 
 
 @pytest.mark.slow

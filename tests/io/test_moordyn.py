@@ -22,8 +22,9 @@ def test_read_oc3_hywind_v1_file():
     lt = ms.lines[0].line_type
     assert (lt.d_vol, lt.mass_per_m, lt.ea, lt.cd_normal) == (0.09, 77.7066, 384.243e6, 1.6)
     loads = line_loads(ms, [0.0, 0.0, 0.0])
-    assert loads.catenary.HF[0] / 1e3 == pytest.approx(736.94, abs=0.01)
-    assert loads.catenary.VF[0] / 1e3 == pytest.approx(535.73, abs=0.01)
+    # measured -0.0011 / -0.0022 kN; held to 0.005 kN (half the printed 0.01 kN; was 0.01)
+    assert loads.catenary.HF[0] / 1e3 == pytest.approx(736.94, abs=0.005)
+    assert loads.catenary.VF[0] / 1e3 == pytest.approx(535.73, abs=0.005)
 
 
 @pytest.mark.parametrize("case", ["spread3-chain-200m", "turret4-chain-200m",

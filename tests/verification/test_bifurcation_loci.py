@@ -114,7 +114,13 @@ def test_fpso_hopf_locus_of_the_aligned_equilibrium(fpso_loci):
     for x, h in inside[:: max(len(inside) // 6, 1)]:
         assert abs(hopf_test(x, h, 1.0)) < 1e-9  # A's pair on the imaginary axis
         assert hopf_test(x, h - 20.0, 1.0) < 0 < hopf_test(x, h + 20.0, 1.0)
-    # measured: shallowest at D_cc/L = 0.42, h = 514 m
+
+
+def test_regression_snapshot_fpso_hopf_locus_shallowest_point(fpso_loci):
+    # REGRESSION SNAPSHOT (moorsim's own value; the paper's Hopf boundaries need Tanaka's
+    # fifth-order derivatives): A's Hopf locus is shallowest at D_cc/L = 0.42, h = 514 m
+    (a_locus,) = [lc for lc in fpso_loci if lc.kind == "hopf" and lc.points[:, 0].max() > 0.49]
+    inside = a_locus.points[(a_locus.points[:, 0] > 0.35) & (a_locus.points[:, 0] < 0.5)]
     lowest = inside[np.argmin(inside[:, 1])]
     assert 0.40 < lowest[0] < 0.44 and 500 < lowest[1] < 530
 

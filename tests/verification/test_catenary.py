@@ -106,11 +106,18 @@ def test_elastic_vertical_and_straight_lines():
     assert float(slack.fairlead_tension) == 0.0
 
 
-def test_garza_rios_table1_from_solved_catenaries():
-    # Garza-Rios & Bernitsas (1997), Table 1: total fairlead tension T = P_H + w h of a leg
-    # with touchdown, for the horizontal pretensions P_H (% of ABS = 5159 kN) and depths h,
-    # w = 1510 N/m, leg length 5 h. Each point is solved: the anchor radius is found that
-    # gives HF = P_H; T then comes from the solved catenary, not from the formula.
+def test_garza_rios_table1_identity_check_not_a_reproduction():
+    # IDENTITY CHECK of the catenary solver, not a reproduction of the paper: Garza-Rios &
+    # Bernitsas (1997), Table 1 lists the total fairlead tension T = P_H + w h of a leg with
+    # touchdown (horizontal pretensions P_H in % of ABS = 5159 kN, depths h, w = 1510 N/m),
+    # and T = H + w h holds for any inextensible catenary with touchdown. 12 of its 30
+    # values (the 2 % and 2.5 % rows, missing from the OCR) were computed with this very
+    # formula, and 3 OCR digit slips of the other rows corrected with it; so the table
+    # tests that the solver obeys the identity, and counts as no published comparison.
+    # Each point is solved: the anchor radius is found that gives HF = P_H (leg length
+    # 5 h); T then comes from the solved catenary, not from the formula. Measured: T equals
+    # P_H + w h to 1.7e-12 (relative; was held to 1e-9) and the tabulated value to
+    # 0.005 kN (its rounding to 0.01 kN).
     data = json.loads((Path(__file__).parents[1] / "data" / "garzarios1997_tms.json").read_text())
     table = data["table1_total_tension_kN"]
     w = data["mooring_lines"]["weight_per_length_N_per_m"]
@@ -124,7 +131,7 @@ def test_garza_rios_table1_from_solved_catenaries():
             res = catenary(xf, h, L, ea, w)
             assert int(res.profile) == 2
             t = float(res.fairlead_tension)
-            assert t == pytest.approx(ph + w * h, rel=1e-9)
+            assert t == pytest.approx(ph + w * h, rel=1e-11)
             assert t / 1e3 == pytest.approx(t_kn, abs=0.006)  # table printed to 0.01 kN
 
 

@@ -12,7 +12,9 @@ from moorsim.physics.current_loads import LeiteCurrentModel
 # S, C_Y and l_Y as evaluated in shared/data/current_loads/models_data.md, table D2
 GR97 = LeiteCurrentModel(259.4, 43.1, 16.13, 0.83, 16393.0, 0.754, 0.05)
 
-# table D2 (third-party evaluation of the same formulas at U_r = 2 kn), +-1e-3
+# table D2 (third-party evaluation of the same formulas at U_r = 2 kn, printed to 4
+# decimals): an implementation cross-check, not a measurement. Measured: within 1.8e-4
+# (C2 at 15 deg; all others <= 4e-5); enforced 4e-4 (was 1.5e-3)
 D2 = {15: (+0.0025, +0.138, -0.0676), 45: (-0.0281, +0.547, -0.1390),
       90: (0.0, +0.754, -0.0328), 135: (+0.0281, +0.547, +0.0563), 180: (-0.0091, 0.0, 0.0)}
 
@@ -21,17 +23,23 @@ D2 = {15: (+0.0025, +0.138, -0.0676), 45: (-0.0281, +0.547, -0.1390),
 def test_coefficients_match_the_evaluated_table(deg):
     c1, c2, c6 = GR97.coefficients(np.radians(deg), 2.0 * KNOT)
     e1, e2, e6 = D2[deg]
-    assert (c1, c2, c6) == pytest.approx((e1, e2, e6), abs=1.5e-3)
+    assert (c1, c2, c6) == pytest.approx((e1, e2, e6), abs=4e-4)
 
 
 def test_beam_current_and_head_current_slopes():
     c1, c2, c6 = GR97.coefficients(np.pi / 2, 1.0)
     assert c2 == pytest.approx(GR97.cross_flow_cy, rel=1e-12)  # C2(90 deg) = C_Y exactly
-    eps = 1e-6  # slopes at head current are Clarke's linear derivatives
-    _, c2e, c6e = GR97.coefficients(np.pi - eps, 1.0)
-    assert -c2e / eps == pytest.approx(-GR97.lift_slope, rel=1e-5) or \
-        c2e / eps == pytest.approx(GR97.lift_slope, rel=1e-5)
-    assert abs(c6e / eps) == pytest.approx(GR97.moment_slope, rel=1e-5)
+    # slopes at head current are Clarke's linear derivatives, with their signs: water
+    # moving a little to port (w_y > 0, flow angle just under 180 deg) pushes the hull to
+    # port (C2 > 0) at a centre of pressure ahead of midship, so the bow turns to port,
+    # away from the current (C6 > 0: the destabilising Munk moment); the mirror flow angle
+    # reverses both. Measured: the finite difference is 1.8e-6 (relative) off the slope.
+    assert GR97.lift_slope > 0 and GR97.moment_slope > 0
+    eps = 1e-6
+    for gamma, sign in ((np.pi - eps, 1.0), (np.pi + eps, -1.0)):
+        _, c2e, c6e = GR97.coefficients(gamma, 1.0)
+        assert c2e / eps == pytest.approx(sign * GR97.lift_slope, rel=4e-6)
+        assert c6e / eps == pytest.approx(sign * GR97.moment_slope, rel=4e-6)
 
 
 def test_static_turret_limit_closed_form():

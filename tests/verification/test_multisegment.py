@@ -61,13 +61,17 @@ def test_multisegment_line_inside_a_system_matches_single_line():
     assert np.allclose(a.jacobian, b.jacobian, rtol=1e-4, atol=1e-6 * np.abs(b.jacobian).max())
 
 
-def test_wang2007_bundled_line():
+def test_wang2007_case_a_tension_holds_the_fitted_axial_stiffness():
     mooring = api.load("wang2007-spm-buoy-line").case
     (line,) = mooring.mooring.lines
     assert [s.length for s in line.segments] == [72.0, 90.0]
     assert line.connectors[0].net_weight(1025.0, 9.80665) == pytest.approx(
         (1500.0 - 1025.0 * 3.5) * 9.80665)
     loads = line_loads(mooring.mooring, [5.62, 0.0, 0.0])
-    # the assumed EA puts the case A fairlead tension of Wang et al. Table 3 (1288 kN) here
+    # FITTED, not a reproduction: Wang et al. (2007) give no axial stiffness, and EA was
+    # chosen so that the fairlead tension at the Table 3 load case A offset (X = 5.62 m) is
+    # their 1288 kN; this holds the fit (measured 1288.23 kN; the print is to 1 kN, so
+    # +-0.5 kN; was 1288.2 +- 1.0). Load cases B and C need the wave drift of the
+    # time-domain work (the moorings-in-waves issue) and are not tested here.
     assert np.hypot(*loads.catenary.HF[:1], loads.catenary.VF[0]) / 1e3 == pytest.approx(
-        1288.2, abs=1.0)
+        1288.0, abs=0.5)

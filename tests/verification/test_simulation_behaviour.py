@@ -61,6 +61,25 @@ def test_tanker_reaches_limit_cycle(spm):
     assert float(ds.tension[last].max()) > 2 * float(stability(loaded.system).tension[0])
 
 
+def _state_at_event(ds, system, t: float) -> np.ndarray:
+    """The state at event time ``t``: integrated (same method and rtol as the run) from the
+    last output sample before it. Interpolating the output grid instead is up to 20 % off
+    in tension at a taut-snap event (71.8 kN against 60 kN), too coarse to test a root."""
+    import json
+
+    from moorsim.numerics.integrate import integrate
+
+    settings = json.loads(ds.attrs["settings"])
+    i = int(np.searchsorted(ds.time.values, t, side="right")) - 1
+    y0 = np.array([float(ds[s][i]) for s in system.state_names])
+    t0 = float(ds.time[i])
+    if t == t0:
+        return y0
+    sol = integrate(system.rhs, (t0, t), y0, settings["method"], None, settings["rtol"],
+                    settings["rtol"] * system.state_scales())
+    return sol.y[-1]
+
+
 def test_slack_and_tension_limit_events(spm):
     from moorsim.model import InitialCondition
 
@@ -71,14 +90,16 @@ def test_slack_and_tension_limit_events(spm):
     kinds = list(ds.event_kind.values)
     assert "slack" in kinds and "tension_limit" in kinds
     system = loaded.system
+    lw = system.case.hawser.working_length_m
     for t, kind in zip(ds.event_time.values, kinds, strict=True):
-        state = np.array([float(ds[s].interp(time=t)) for s in system.state_names])
-        line = system.line(state)
-        if kind == "slack":  # at the event the hawser is exactly at its working length
-            assert float(line.length_m) == pytest.approx(
-                system.case.hawser.working_length_m, abs=0.05)
-    t_limit = ds.event_time.values[kinds.index("tension_limit")]
-    assert float(ds.tension.interp(time=t_limit)) == pytest.approx(60e3, rel=0.25)
+        line = system.line(_state_at_event(ds, system, float(t)))
+        # each event is a root of its event function: measured (rtol 1e-8, 48 events) the
+        # slack length is lw within 2.5e-7 m and the tension 60 kN within 2.6e-3 N
+        if kind == "slack":
+            assert float(line.length_m) == pytest.approx(lw, abs=1e-6)
+        else:
+            assert kind == "tension_limit"
+            assert float(line.tension_N) == pytest.approx(60e3, abs=1e-2)
 
 
 def test_blowup_stops_with_verdict_not_nan():

@@ -1,4 +1,6 @@
-"""Each region of the FPSO chart confirmed by a simulation at a point inside it."""
+"""Each region of moorsim's FPSO chart confirmed by a simulation at a point inside it
+(self-consistency of moorsim's classification with its own simulations; the measured
+numbers in the comments are moorsim's, not the paper's)."""
 
 from __future__ import annotations
 
@@ -118,7 +120,13 @@ def test_region_V_leaves_A_for_a_limit_cycle_about_B_or_its_mirror():
     assert 0.4 < side * (mean[1] - a[1]) / abs(b[1] - a[1]) < 1.0
 
 
-def test_region_IV_leaves_A_both_ways_into_large_motion():
+def test_region_IV_leaves_A_both_ways_into_large_motion_unlike_the_paper():
+    # moorsim's region IV, and where it DIFFERS from the paper: Garza-Rios & Bernitsas
+    # (1997) describe IV as trajectories leaving A for a stable limit cycle about B or B'
+    # (Fig. 7; its turret position reads 0.55 L in the OCR, outside their own Fig. 3
+    # range, and at 2000 m moorsim gives region III at 0.35-0.55 L). Here the motion grows
+    # into a large irregular one instead (asserted below, measured); not investigated
+    # further: the paper's hull model (Tanaka's fifth-order derivatives) is not public.
     # Well inside IV: at 2000 m IV spans D_cc/L ~0.329-0.344 (V aft, III forward of it).
     assert classify_point(2000.0, 1.0, 0.335)[0] == "IV"
     system = MooredSystem(fpso_case(2000.0, 1.0, 0.335))

@@ -2,7 +2,9 @@
 # Applied Ocean Research 8(1):49-58: barge with propeller on a nylon hawser (Table 1 case 1).
 # Data: Table 3 (prime system), rope constants eqs. (48)-(50); items marked RECONSTRUCTED
 # are not printed in the paper but were recovered by reproducing its Tables 1-2
-# (shared/data/bernitsas1986/model_equations.md, section 5).
+# (shared/data/bernitsas1986/model_equations.md, section 5). Each names the printed entries
+# it was FITTED (or SELECTED) on; the tests hold those as fitted and every other entry of
+# Tables 1-2 as a prediction (docs/validation.md).
 name: bernitsas1986-spm1
 description: Barge, propeller, nylon rope (Bernitsas & Papoulias 1986, SPM 1)
 source: Bernitsas & Papoulias 1986, Tables 1-3 and eqs. (48)-(57)
@@ -24,9 +26,12 @@ vessel:
       N_rdot: 0.0                    # included in yaw_inertia above
     hull:
       X:
-        u|u|: -0.001387   # RECONSTRUCTED resistance X = -R' u|u|, R' from Table 1 case 3 and Table 2
-        vv: -0.00081      # RECONSTRUCTED X_vv (eq. 30 and App. B carry it; value fitted to Table 1)
-        vr: -0.017        # RECONSTRUCTED X_vr = -m: the tables carry no m v r term in surge
+        u|u|: -0.001387   # RECONSTRUCTED resistance X = -R' u|u|; FITTED on Table 2 case 3, 1st
+                          # point: Re lambda_1,2 = -0.0755 = -R'/(m - X_udot)
+        vv: -0.00081      # RECONSTRUCTED X_vv (eq. 30 and App. B carry it); FITTED on Table 1
+                          # case 3, 2nd/3rd point y/L = +-0.7131 (refit on it: -0.000811)
+        vr: -0.017        # RECONSTRUCTED X_vr = -m: the tables carry no m v r term in surge;
+                          # SELECTED (no value tuned) on Table 2 case 3, 2nd/3rd point lambda_3,4
       Y:
         v: -0.01153
         r: 0.00238
@@ -45,6 +50,8 @@ vessel:
       # Table 3: Y0 = 7.46e-5, N0 = -1.509e-5. RECONSTRUCTED: Table 1 leaves Y0 out of the
       # static sway balance but keeps a1 = N0 - xp Y0 (eq. 40); the propeller is therefore
       # carried as an effective yaw moment N0 - xp Y0 = -5.2763e-5 and no side force.
+      # SELECTED on Table 1 case 6 y/L (with Y0 in sway: -0.147, printed -0.0710); the
+      # barge points with a propeller are predictions of this choice.
       Y:
         "0": 0.0
       N:

@@ -2,7 +2,9 @@
 # Applied Ocean Research 8(1):49-58: barge with skegs and propeller on a nylon hawser (Table 1 case 4).
 # Data: Table 3 (prime system), rope constants eqs. (48)-(50); items marked RECONSTRUCTED
 # are not printed in the paper but were recovered by reproducing its Tables 1-2
-# (shared/data/bernitsas1986/model_equations.md, section 5).
+# (shared/data/bernitsas1986/model_equations.md, section 5). Each names the printed entries
+# it was FITTED (or SELECTED) on; the tests hold those as fitted and every other entry of
+# Tables 1-2 as a prediction (docs/validation.md).
 name: bernitsas1986-spm4
 description: Barge with skegs, propeller, nylon rope (Bernitsas & Papoulias 1986, SPM 4)
 source: Bernitsas & Papoulias 1986, Tables 1-3 and eqs. (48)-(57)
@@ -25,8 +27,10 @@ vessel:
     hull:
       X:
         u|u|: -0.001942   # RECONSTRUCTED R' = 1.40 x bare barge (text: skegs add 40 % resistance)
-        vv: -0.00081      # RECONSTRUCTED X_vv (eq. 30 and App. B carry it; value fitted to Table 1)
-        vr: -0.017        # RECONSTRUCTED X_vr = -m: the tables carry no m v r term in surge
+        vv: -0.00081      # RECONSTRUCTED X_vv (eq. 30 and App. B carry it); FITTED on Table 1
+                          # case 3, 2nd/3rd point y/L = +-0.7131 (refit on it: -0.000811)
+        vr: -0.017        # RECONSTRUCTED X_vr = -m: the tables carry no m v r term in surge;
+                          # SELECTED (no value tuned) on Table 2 case 3, 2nd/3rd point lambda_3,4
       Y:
         v: -0.0259
         r: 0.002815
@@ -45,6 +49,8 @@ vessel:
       # Table 3: Y0 = 7.46e-5, N0 = -1.509e-5. RECONSTRUCTED: Table 1 leaves Y0 out of the
       # static sway balance but keeps a1 = N0 - xp Y0 (eq. 40); the propeller is therefore
       # carried as an effective yaw moment N0 - xp Y0 = -5.2763e-5 and no side force.
+      # SELECTED on Table 1 case 6 y/L (with Y0 in sway: -0.147, printed -0.0710); the
+      # barge points with a propeller are predictions of this choice.
       Y:
         "0": 0.0
       N:
@@ -54,7 +60,9 @@ hawser:
   working_length_m: 58.3875      # lw/L = 1.0 (Table 3)
   breaking_strength_N: 4238599.4 # RECONSTRUCTED 1.40 x Sb (Sb = 3027571 N, eqs. 48-50): Table 1 prints the
                                  # bare-barge elongation with the skeg tension (T x 1.40), and the
-                                 # Table 2 rope frequency needs that stiffness; see data notes 5.5
+                                 # Table 2 rope frequency needs that stiffness; see data notes 5.5.
+                                 # FITTED on Table 1 case 4 l/L = 1.0099 (x 1.0: 1.0118); the
+                                 # case 4/5 rope frequencies Im lambda_1,2 are predictions
   p: 9.78                        # eq. (48)
   q: 1.93                        # eq. (49)
 terminal: {x_m: 0.0, y_m: 0.0}

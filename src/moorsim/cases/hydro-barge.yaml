@@ -16,7 +16,7 @@ frequencies:
   count: 15
 headings_deg: [180.0, 135.0, 90.0]
 retardation:
-  t_max_s: 40.0
+  t_max_s: 30.0                   # the 0.1 rad/s step resolves K(t) to pi/0.1 = 31.4 s
   dt_s: 0.2
 inertia:
   radii_of_gyration_m: [7.0, 15.0, 15.0]  # 0.35 B, 0.25 L, 0.25 L (illustrative)

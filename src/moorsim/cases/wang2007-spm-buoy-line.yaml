@@ -4,14 +4,17 @@
 # a 90 m vessel segment (0.08 m, 6 kg/m) to the fairlead (-150, 0, 8) m of the 289 m
 # tanker (coordinates relative to its CG), in 50 m of water.
 # The paper gives no axial stiffness, breaking load or drag: EA = 5.12e7 N (both
-# segments) is ASSUMED, chosen so that the fairlead tension at the Table 3 case A offset
-# (X = 5.62 m) is the paper's 1288 kN; the paper's case B/C tensions (831/1094 kN at
-# X = 5.21/5.45 m) are NOT reproduced with it (1167/1238 kN): the line model of the paper
-# cannot be recovered from its text (low confidence). The breaking loads are placeholders.
+# segments) is FITTED on one entry, chosen so that the fairlead tension at the Table 3
+# case A offset (X = 5.62 m) is the paper's 1288 kN: case A is therefore a fit, not a
+# prediction (tests/verification/test_multisegment.py; docs/validation.md). The paper's
+# case B/C tensions (831/1094 kN at X = 5.21/5.45 m) are NOT reproduced with it
+# quasi-statically (1167/1238 kN): they need the wave drift of the time-domain work and
+# belong to the moorings-in-waves issue (low confidence). The breaking loads are
+# placeholders.
 kind: mooring
 name: wang2007-spm-buoy-line
-description: Wang et al. 2007 SPM line with a submerged buoy (EA assumed; see file)
-source: Wang et al. 2007, Table 2 and section 3 (geometry, masses, buoy); EA assumed
+description: Wang et al. 2007 SPM line with a submerged buoy (EA fitted to case A; see file)
+source: Wang et al. 2007, Table 2 and section 3 (geometry, masses, buoy); EA fitted to Table 3 case A
 depth_m: 50.0
 line_types:
   seg-seabed: {material: custom, diameter_m: 0.10, mass_kgpm: 40.0, ea_N: 5.1216e7, mbl_N: 5.0e6}

@@ -24,6 +24,12 @@ energy the ship radiates into the half plane is half that of the pair: ``B_jj = 
 ``B_jj < -tolerance max_omega |B_jj|`` (negative radiated energy) or where the pressure
 and far-field dampings differ by more than ``far_field_tolerance`` times the mode's
 largest damping (or ``0.05 omega |A_jj|`` if larger).
+A mode is judged only where its damping is significant against its physical scale,
+``SIGNIFICANCE omega S_i`` with ``S_i = rho V`` (translation) or ``rho V L^2`` (rotation)
+of :mod:`moorsim.hydro.scales`: the yaw damping of a hemisphere, rounding noise of about
++-1e-25 (or 1.6e-7 of ``omega S_i`` on a 17-sided mesh), never fails a frequency for the
+other modes, while the smallest real damping met so far, a 310 m tanker's roll at 0.2
+rad/s in shallow water (8e-5 of ``omega S_i``), is still judged.
 Those rows are numerical failures; :func:`moorsim.hydro.pipeline.derive` leaves them out
 of the retardation functions.
 """
@@ -36,6 +42,7 @@ import numpy as np
 import xarray as xr
 
 from .database import DOFS
+from .scales import mode_scales
 
 LOG = logging.getLogger(__name__)
 
@@ -43,6 +50,7 @@ THETA = np.linspace(0.0, 2 * np.pi, 361)  # Kochin directions for the energy flu
 DAMPING_TOLERANCE = 1e-5  # negative B_jj allowed, relative to the mode's largest |B_jj|
 FAR_FIELD_TOLERANCE = 0.1  # |B - B_far| allowed, relative to _far_field_scale
 DYNAMIC_FLOOR = 0.05  # omega |A_jj| times this is a floor of that scale
+SIGNIFICANCE = 1e-6  # a mode is judged where its damping exceeds this x omega S_i
 
 
 def far_field_coefficient(omega: float, wavenumber: float, depth: float, rho: float,
@@ -106,10 +114,31 @@ def _far_field_scale(ds: xr.Dataset, peak_b: np.ndarray, far: np.ndarray) -> np.
     return np.fmax(peak[None, :], np.nan_to_num(inertia))
 
 
+def judged(ds: xr.Dataset, b: np.ndarray, far: np.ndarray,
+           significance: float = SIGNIFICANCE) -> np.ndarray:
+    """(omega, dof) True where a mode's damping is significant against its physical
+    scale: ``max(|B_ii|, |B_far,ii|) > significance omega S_i`` (``S_i`` of
+    :func:`moorsim.hydro.scales.mode_scales`: ``rho V`` or ``rho V L^2``). Elsewhere the
+    damping is rounding noise (a damping ratio below about ``significance / 2``), e.g.
+    the yaw of an axisymmetric body, and not judged."""
+    w = np.asarray(ds.omega.values, dtype=float)
+    names = [str(n) for n in ds.radiating_dof.values]
+    scales = mode_scales(ds["added_mass"].values, w, float(ds.attrs.get("rho", 1025.0)),
+                         names)
+    if not np.any(scales > 0):
+        return np.ones_like(b, bool)
+    finite = np.where(np.isfinite(w) & (w > 0), w, 0.0)
+    floor = significance * finite[:, None] * scales[None, :]
+    size = np.fmax(np.abs(np.nan_to_num(b)), np.abs(np.nan_to_num(far)))
+    return size > floor
+
+
 def check_damping(ds: xr.Dataset, tolerance: float = DAMPING_TOLERANCE,
-                  far_field_tolerance: float = FAR_FIELD_TOLERANCE) -> xr.Dataset:
+                  far_field_tolerance: float = FAR_FIELD_TOLERANCE,
+                  significance: float = SIGNIFICANCE) -> xr.Dataset:
     """``ds`` with the boolean variable ``damping_check`` (omega) of the module
-    docstring; a warning names the failed frequencies and modes."""
+    docstring; a warning names the failed frequencies and modes. Only modes significant
+    at a frequency (:func:`judged`) can fail it there."""
     b = np.einsum("wii->wi", np.asarray(ds["radiation_damping"].values, dtype=float))
     far = (np.asarray(ds["far_field_damping"].values, dtype=float)
            if "far_field_damping" in ds else np.full_like(b, np.nan))
@@ -118,7 +147,7 @@ def check_damping(ds: xr.Dataset, tolerance: float = DAMPING_TOLERANCE,
         negative = b < -tolerance * scale[None, :]
         off = np.abs(b - far) > far_field_tolerance * _far_field_scale(ds, scale, far)
     off &= np.isfinite(far)
-    bad = negative | off
+    bad = (negative | off) & judged(ds, b, far, significance)
     ok = ~bad.any(axis=1)
     failed = []
     for n, w in enumerate(ds.omega.values):
@@ -135,8 +164,11 @@ def check_damping(ds: xr.Dataset, tolerance: float = DAMPING_TOLERANCE,
     ds["damping_check"].attrs.update(
         description="True where every diagonal radiation damping B_ii >= -tolerance x "
                     "max_omega |B_ii| and |B_ii - far_field_damping_ii| <= "
-                    "far_field_tolerance x max_omega far_field_damping_ii",
+                    "far_field_tolerance x max_omega far_field_damping_ii, for the modes "
+                    "whose damping exceeds significance x omega x S_i (moorsim.hydro."
+                    "scales)",
         tolerance=float(tolerance), far_field_tolerance=float(far_field_tolerance),
+        significance=float(significance),
         failed="; ".join(failed))
     if failed:
         LOG.warning("radiation damping fails the energy check (negative, or far from the "

@@ -88,6 +88,7 @@ import xarray as xr
 from scipy.special import sici
 
 from ..errors import MoorsimError
+from .scales import NOISE, damping_integral_scale, mode_scales
 
 LOG = logging.getLogger(__name__)
 
@@ -95,6 +96,7 @@ Tail = Literal["asymptotic", "none"]
 LowFrequency = Literal["zero", "hold"]
 OnUnresolved = Literal["warn", "raise", "ignore"]
 
+NEGATIVE_TAIL_WARN = 1e-2  # a negative last damping beyond this share of the largest: warned
 _CHUNK = 4_000_000  # elements of one weight block (memory bound of the transforms)
 
 
@@ -251,30 +253,74 @@ class Resolution:
         return not self.messages
 
 
-def _significant(total: np.ndarray, trail: tuple[int, ...]) -> np.ndarray:
+def _significant(total: np.ndarray, trail: tuple[int, ...], scale=None,
+                 noise: float = NOISE) -> np.ndarray:
     """Entries worth checking, from a magnitude per entry (e.g. ``int|B|``): for square
     (k, k) trailing dims the couplings with ``m_ij > 1e-3 sqrt(m_ii m_jj)``; otherwise
-    every non-zero entry."""
+    every non-zero entry. With ``scale`` (the physical magnitude of each entry, trail
+    shape; :mod:`moorsim.hydro.scales`) entries below ``noise * scale`` (rounding noise,
+    e.g. the yaw of an axisymmetric body) are left out too."""
     if len(trail) >= 2 and trail[-1] == trail[-2]:
         t = total.reshape(trail)
         d = np.diagonal(t, axis1=-2, axis2=-1)
-        scale = np.sqrt(np.abs(d[..., :, None] * d[..., None, :]))
-        return (t > 1e-3 * scale).reshape(-1) & (total > 0)
-    return total > 0
+        pair = np.sqrt(np.abs(d[..., :, None] * d[..., None, :]))
+        sig = (t > 1e-3 * pair).reshape(-1) & (total > 0)
+    else:
+        sig = total > 0
+    if scale is not None:
+        s = np.broadcast_to(np.asarray(scale, dtype=float), trail).reshape(-1)
+        sig &= ~(s > 0) | (total > noise * s)
+    return sig
 
 
-def _entry(i: int, trail: tuple[int, ...]) -> str:
-    return str(tuple(int(k) for k in np.unravel_index(i, trail))) if trail else "()"
+def _entry(i: int, trail: tuple[int, ...], labels=None) -> str:
+    """Entry ``i`` of the flattened trailing dims: indices, or the axis labels given."""
+    if not trail:
+        return "()"
+    index = tuple(int(k) for k in np.unravel_index(i, trail))
+    if labels is not None and len(labels) == len(trail):
+        return "(" + ", ".join(str(labels[a][k]) for a, k in enumerate(index)) + ")"
+    return str(index)
+
+
+def _negative_tail(b: np.ndarray, trail: tuple[int, ...]) -> np.ndarray:
+    """(m,) True for the diagonal entries of square trailing dims whose damping at the
+    last frequency is negative: their tail is left out (a damping continued negative
+    above ``omega_max`` would feed energy into the body)."""
+    if len(trail) < 2 or trail[-1] != trail[-2]:
+        return np.zeros(b.shape[1], bool)
+    diag = np.zeros(trail, bool)
+    idx = np.arange(trail[-1])
+    diag[..., idx, idx] = True
+    return diag.reshape(-1) & (b[-1] < 0)
+
+
+def _ranked(frac: np.ndarray, bad: np.ndarray, trail, labels, weight=None,
+            count: int = 3) -> str:
+    """The ``count`` entries of ``bad`` as ``x % for E``, those with the largest
+    ``weight`` (default ``frac``) first."""
+    key = frac if weight is None else weight
+    order = bad[np.argsort(-key[bad], kind="stable")][:count]
+    return ", ".join(f"{100 * frac[k]:.3g} % for {_entry(int(k), trail, labels)}"
+                     for k in order)
 
 
 def check_resolution(omega, damping, t, tail: Tail = "asymptotic",
                      low_frequency: LowFrequency = "zero", tail_points: int = 5,
-                     tail_warn: float = 0.05, low_warn: float = 0.05) -> Resolution:
+                     tail_warn: float = 0.05, low_warn: float = 0.05, scale=None,
+                     labels=None) -> Resolution:
     """Diagnose whether ``omega`` resolves the retardation functions of ``damping`` on ``t``.
 
     ``omega`` [rad/s], ``damping`` (n_omega, ...), ``t`` [s]. ``tail_warn`` and
     ``low_warn`` are the tolerated shares of ``int |B| d omega`` in the high-frequency tail
     (fitted, or cut off with ``tail="none"``) and in the interpolated ``[0, omega_1]``.
+    ``scale`` (trailing shape, optional) is the physical magnitude of each entry's
+    ``int |B| d omega`` (:func:`moorsim.hydro.scales.damping_integral_scale`): entries
+    below :data:`moorsim.hydro.scales.NOISE` of it are rounding noise and not judged.
+    ``labels`` (one sequence of names per trailing axis) name the entries in messages,
+    which list three entries of each finding: the largest shares, or with ``scale`` the
+    entries where the share matters most against the physical scale (the part of
+    ``int |B| d omega`` in the tail or low segment divided by ``scale``).
     """
     w, b, trail, b0 = _as_grid(omega, damping, "damping", low_frequency)
     t = np.asarray(t, dtype=float)
@@ -284,32 +330,54 @@ def check_resolution(omega, damping, t, tail: Tail = "asymptotic",
     eta = _tail_eta(w, b, tail_points)
     body = np.trapezoid(np.abs(b), w, axis=0)
     low = 0.5 * w[0] * (np.abs(b0) + np.abs(b[0]))
-    tail_int = np.abs(b[-1]) * w[-1] * ((1 - eta) + eta / 3)
+    kept = ~_negative_tail(b, trail) if tail == "asymptotic" else np.ones(b.shape[1], bool)
+    tail_int = np.where(kept, np.abs(b[-1]) * w[-1] * ((1 - eta) + eta / 3), 0.0)
     total = body + low + tail_int
     ok = total > 0
     tail_frac = np.divide(tail_int, total, out=np.zeros_like(total), where=ok)
     low_frac = np.divide(low, total, out=np.zeros_like(total), where=ok)
-    sig = _significant(total, trail)
+    sig = _significant(total, trail, scale)
     msgs: list[str] = []
     if t_max > t_res * (1 + 1e-9):
         msgs.append(f"frequency step up to d_omega = {dmax:.4g} rad/s resolves K(t) only to "
                     f"t = pi/d_omega = {t_res:.4g} s, but t extends to {t_max:.4g} s")
-    for frac, where, lim in ((tail_frac, "tail", tail_warn), (low_frac, "low", low_warn)):
+    phys = None if scale is None else \
+        np.broadcast_to(np.asarray(scale, dtype=float), trail).reshape(-1)
+    for frac, part, where, lim in ((tail_frac, tail_int, "tail", tail_warn),
+                                   (low_frac, low, "low", low_warn)):
         bad = np.nonzero(sig & (frac > lim))[0]
-        if bad.size:
-            k = int(bad[np.argmax(frac[bad])])
-            if where == "tail":
-                what = ("left above omega_max" if tail == "none" else
-                        "in the fitted tail above omega_max")
-                msgs.append(f"omega_max = {w[-1]:.4g} rad/s: {100 * frac[k]:.3g} % of "
-                            f"int|B|domega is {what} for entry {_entry(k, trail)} "
-                            f"({bad.size} entries above {100 * lim:.3g} %)")
-            else:
-                msgs.append(f"omega_min = {w[0]:.4g} rad/s: {100 * frac[k]:.3g} % of "
-                            f"int|B|domega lies in the interpolated [0, omega_min] for entry "
-                            f"{_entry(k, trail)} ({bad.size} entries above {100 * lim:.3g} %)")
+        if not bad.size:
+            continue
+        weight = None if phys is None else \
+            np.divide(part, phys, out=np.zeros_like(part), where=phys > 0)
+        worst = _ranked(frac, bad, trail, labels, weight)
+        count = f"{bad.size} entries above {100 * lim:.3g} %"
+        if where == "tail":
+            what = ("left above omega_max" if tail == "none" else
+                    "in the fitted tail above omega_max")
+            msgs.append(f"omega_max = {w[-1]:.4g} rad/s: the share of int|B|domega {what} "
+                        f"is {worst} ({count})")
+        else:
+            msgs.append(f"omega_min = {w[0]:.4g} rad/s: the share of int|B|domega in the "
+                        f"interpolated [0, omega_min] is {worst} ({count})")
     return Resolution(dmax, t_res, t_max, float(w[0]), float(w[-1]), eta.reshape(trail),
                       tail_frac.reshape(trail), low_frac.reshape(trail), msgs)
+
+
+def _warn_negative_tail(w: np.ndarray, b: np.ndarray, trail, scale, labels) -> None:
+    """Log the significant diagonal entries whose tail is left out (negative at the last
+    frequency, :func:`_negative_tail`, by more than :data:`NEGATIVE_TAIL_WARN` of the
+    entry's largest damping)."""
+    total = np.trapezoid(np.abs(b), w, axis=0)
+    large = b[-1] < -NEGATIVE_TAIL_WARN * np.max(np.abs(b), axis=0)
+    neg = np.flatnonzero(_negative_tail(b, trail) & _significant(total, trail, scale)
+                         & large)
+    if neg.size:
+        shown = ", ".join(f"{_entry(int(k), trail, labels)} B = {b[-1, k]:.4g}"
+                          for k in neg[:4])
+        LOG.warning("retardation_function: damping negative at omega_max = %.4g rad/s for "
+                    "%s: the high-frequency tail of these entries is left out (B taken 0 "
+                    "above omega_max), not continued negative", w[-1], shown)
 
 
 def _report(res: Resolution, on_unresolved: OnUnresolved, what: str) -> None:
@@ -327,15 +395,17 @@ def _report(res: Resolution, on_unresolved: OnUnresolved, what: str) -> None:
 def retardation_function(omega, damping, t, tail: Tail = "asymptotic",
                          low_frequency: LowFrequency = "zero", tail_points: int = 5,
                          on_unresolved: OnUnresolved = "warn", tail_warn: float = 0.05,
-                         low_warn: float = 0.05) -> np.ndarray:
+                         low_warn: float = 0.05, scale=None, labels=None) -> np.ndarray:
     """Retardation functions ``K(t) = (2/pi) int_0^inf B(omega) cos(omega t) d omega``.
 
     ``omega`` [rad/s] 1-D ascending (``0``: its value is used if finite; ``inf`` rows are
     dropped), ``damping`` ``B`` (n_omega, ...) [e.g. kg/s], ``t`` [s] 1-D. Returns ``K``
     (len(t), ...) [units of ``B`` per second]. Piecewise-linear ``B`` integrated exactly,
     low-frequency segment from ``B(0)``, high-frequency tail ``tail`` (module docstring).
-    The grid is checked by :func:`check_resolution`; findings are logged
-    (``on_unresolved="warn"``), raised as :class:`ResolutionError` or ignored.
+    The grid is checked by :func:`check_resolution` (``scale`` and ``labels`` go to it);
+    findings are logged (``on_unresolved="warn"``), raised as :class:`ResolutionError` or
+    ignored. A diagonal entry (square trailing dims) negative at the last frequency gets
+    no tail (a warning names it when it is significant).
     """
     if tail not in ("asymptotic", "none"):
         raise HydroInputError(f"tail = {tail!r}: expected 'asymptotic' or 'none'")
@@ -344,14 +414,16 @@ def retardation_function(omega, damping, t, tail: Tail = "asymptotic",
     if t.ndim != 1 or np.any(t < 0) or np.any(~np.isfinite(t)):
         raise HydroInputError("t: need a 1-D array of finite times >= 0 [s]")
     res = check_resolution(omega, damping, t, tail, low_frequency, tail_points,
-                           tail_warn, low_warn)
+                           tail_warn, low_warn, scale, labels)
     _report(res, on_unresolved, "retardation_function")
     x = np.concatenate([[0.0], w])
     f = np.vstack([b0, b])
     k = _pl_transform(x, f, t, "cos")
     if tail == "asymptotic":
+        if on_unresolved != "ignore":
+            _warn_negative_tail(w, b, trail, scale, labels)
         eta = res.tail_eta.reshape(-1)
-        bn = b[-1]
+        bn = np.where(_negative_tail(b, trail), 0.0, b[-1])
         k += np.outer(_tail_cos(w[-1], t, 2), bn * (1 - eta))
         k += np.outer(_tail_cos(w[-1], t, 4), bn * eta)
     return (2.0 / np.pi * k).reshape((t.size, *trail))
@@ -545,6 +617,16 @@ def consistency(omega, added_mass, damping, t, K, a_inf=None,
 # --------------------------------------------------------------------------- database
 
 
+def _entry_scales(ds: xr.Dataset, added_mass: np.ndarray, omega: np.ndarray,
+                  names: list[str]) -> np.ndarray:
+    """Physical scale (k, k) of each entry's ``int |B| d omega``
+    (:mod:`moorsim.hydro.scales`), from the added mass and ``rho`` of the database."""
+    finite = omega[np.isfinite(omega) & (omega > 0)]
+    rho = float(ds.attrs.get("rho", 1025.0))
+    modes = mode_scales(added_mass, omega, rho, names)
+    return damping_integral_scale(modes, float(finite.max()) if finite.size else 0.0)
+
+
 def add_retardation(ds: xr.Dataset, t, band: tuple[float, float] | None = None,
                     **options) -> xr.Dataset:
     """A copy of a hydrodynamic database with retardation functions and ``A_inf`` added.
@@ -562,6 +644,11 @@ def add_retardation(ds: xr.Dataset, t, band: tuple[float, float] | None = None,
     a = ds["added_mass"].transpose(*dims)
     w = ds["omega"].values.astype(float)
     t = np.asarray(t, dtype=float)
+    names = [str(n) for n in ds["influenced_dof"].values], \
+        [str(n) for n in ds["radiating_dof"].values]
+    options.setdefault("labels", names)
+    if "scale" not in options and names[0] == names[1]:
+        options["scale"] = _entry_scales(ds, a.values, w, names[0])
     k = retardation_function(w, b.values, t, **options)
     og = infinite_frequency_added_mass(w, a.values, t, k, band=band)
     out = ds.copy()

@@ -11,6 +11,7 @@ import hashlib
 import json
 import math
 import re
+import reprlib
 import typing
 from importlib import resources
 from pathlib import Path
@@ -54,13 +55,46 @@ def bundled_cases() -> dict[str, str]:
     return {k: (v[0] if v else "") for k, v in out.items()}
 
 
+MAX_CASE_BYTES = 1_000_000  # largest case file [bytes]
+MAX_NESTING = 64  # deepest nesting of mappings and lists in a case file
+MAX_VALUES = 200_000  # most values in a case file, counted after alias expansion
+EXCERPT = 60  # longest excerpt of a value printed in a message [characters]
+
+
+def read_text(path: Path, what: str = "case file") -> str:
+    """The UTF-8 text of a file (``what`` names it in errors): one-line
+    :class:`CaseError` for a missing, too large, binary or non-UTF-8 file."""
+    try:
+        size = path.stat().st_size
+    except OSError:
+        raise CaseError(f"{what} {str(path)!r} not found") from None
+    if size > MAX_CASE_BYTES:
+        raise CaseError(f"{what} {str(path)!r} has {size} bytes; at most {MAX_CASE_BYTES} "
+                        "are read (is it the right file?)")
+    return decode(path.read_bytes(), f"{what} {str(path)!r}")
+
+
+def decode(data: bytes, what: str) -> str:
+    """UTF-8 text (a BOM allowed) of ``data``; one-line :class:`CaseError` otherwise."""
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as err:
+        hint = " (UTF-16?)" if data[:2] in (b"\xff\xfe", b"\xfe\xff") else ""
+        raise CaseError(f"{what} is not UTF-8 text{hint}: byte 0x{data[err.start]:02x} at "
+                        f"offset {err.start}; save it as UTF-8") from None
+    if "\x00" in text:
+        raise CaseError(f"{what} is not text: it holds NUL bytes (offset "
+                        f"{text.index(chr(0))})")
+    return text
+
+
 def case_text(name_or_path: str) -> str:
     """YAML text of a bundled case name or a case file path."""
     path = Path(name_or_path)
     if path.suffix in (".yaml", ".yml") or path.exists():
         if not path.is_file():
             raise CaseError(f"case file {name_or_path!r} not found")
-        return path.read_text()
+        return read_text(path)
     entry = resources.files(BUNDLED_PACKAGE) / f"{name_or_path}.yaml"
     if not entry.is_file():
         names = ", ".join(bundled_cases())
@@ -69,16 +103,94 @@ def case_text(name_or_path: str) -> str:
     return entry.read_text()
 
 
+class _CaseLoader(yaml.SafeLoader):
+    """PyYAML's safe loader that refuses a key given twice in one mapping."""
+
+    def construct_mapping(self, node, deep=False):
+        if isinstance(node, yaml.MappingNode):
+            seen: dict[Any, int] = {}
+            for key_node, _ in node.value:
+                if key_node.tag == "tag:yaml.org,2002:merge" or not isinstance(
+                        key_node, yaml.ScalarNode):
+                    continue
+                key = self.construct_object(key_node)
+                line = key_node.start_mark.line + 1
+                if key in seen:
+                    raise DuplicateKey(f"duplicate key {excerpt(key)} at lines {seen[key]} "
+                                       f"and {line} (the second would silently replace the "
+                                       "first): give it once")
+                seen[key] = line
+        return super().construct_mapping(node, deep=deep)
+
+
+class DuplicateKey(yaml.YAMLError):
+    """A mapping key given twice (its message names the key and both lines)."""
+
+
+def check_structure(text: str, source: str) -> None:
+    """Refuse, before building any object, a YAML document nested deeper than
+    :data:`MAX_NESTING` or holding more than :data:`MAX_VALUES` values once its aliases
+    are expanded (an alias bomb): the parser's event stream is counted, iteratively."""
+    sizes: dict[str, int] = {}
+    stack: list[list] = [[0, None]]
+    for event in yaml.parse(text, Loader=yaml.SafeLoader):
+        if isinstance(event, yaml.CollectionStartEvent):
+            stack.append([1, event.anchor])
+            if len(stack) - 1 > MAX_NESTING:
+                raise CaseError(f"case {source!r}: nested deeper than {MAX_NESTING} levels "
+                                f"(line {event.start_mark.line + 1}); case files are flat "
+                                "mappings of fields")
+            continue
+        if isinstance(event, yaml.CollectionEndEvent):
+            count, anchor = stack.pop()
+        elif isinstance(event, yaml.ScalarEvent):
+            count, anchor = 1, event.anchor
+        elif isinstance(event, yaml.AliasEvent):
+            count, anchor = sizes.get(event.anchor, 1), None
+        else:
+            continue
+        if anchor is not None:
+            sizes[anchor] = count
+        stack[-1][0] += count
+        if stack[-1][0] > MAX_VALUES:
+            raise CaseError(f"case {source!r}: more than {MAX_VALUES} values once its YAML "
+                            f"aliases are expanded (line {event.start_mark.line + 1}): an "
+                            "alias bomb? Case files need no aliases this large")
+
+
+def load_yaml(text: str, source: str) -> Any:
+    """The YAML document ``text`` as Python objects: limited in nesting and alias
+    expansion (:func:`check_structure`), duplicate keys refused; one-line
+    :class:`CaseError`."""
+    try:
+        check_structure(text, source)
+        return yaml.load(text, Loader=_CaseLoader)  # noqa: S506 (a SafeLoader subclass)
+    except DuplicateKey as err:
+        raise CaseError(f"case {source!r}: {err}") from None
+    except yaml.YAMLError as err:
+        raise CaseError(f"case {source!r} is not valid YAML: "
+                        f"{str(err).splitlines()[0]}") from None
+
+
 def read_raw(name_or_path: str) -> dict[str, Any]:
     """The case file as a plain mapping, before validation."""
-    try:
-        data = yaml.safe_load(case_text(name_or_path))
-    except yaml.YAMLError as err:
-        raise CaseError(f"case {name_or_path!r} is not valid YAML: "
-                        f"{str(err).splitlines()[0]}") from None
+    data = load_yaml(case_text(name_or_path), name_or_path)
     if not isinstance(data, dict):
         raise CaseError(f"case {name_or_path!r} must be a YAML mapping of fields")
     return data
+
+
+_REPR = reprlib.Repr()
+_REPR.maxstring = _REPR.maxother = EXCERPT
+_REPR.maxlist = _REPR.maxdict = _REPR.maxtuple = _REPR.maxset = 4
+_REPR.maxlevel = 2
+
+
+def excerpt(value: Any) -> str:
+    """A short ``repr`` of a value (at most about :data:`EXCERPT` characters, nested
+    containers cut), cheap whatever the size of the value."""
+    text = _REPR.repr(value)
+    return text if len(text) <= EXCERPT + 10 else text[:EXCERPT] + "..."
 
 
 # -- overrides --------------------------------------------------------------------------
@@ -158,14 +270,20 @@ def _value(dotted: str, text: str):
     if _NUMBER.fullmatch(text.strip()):
         return float(text) if any(c in text for c in ".eE") else int(text)
     try:
+        check_structure(text, f"--set {dotted}")
         return yaml.safe_load(text)
     except yaml.YAMLError:
-        raise CaseError(f"--set {dotted}: value {text!r} is not a valid value") from None
+        raise CaseError(f"--set {dotted}: value {excerpt(text)} is not a valid value") \
+            from None
 
 
 # -- validation -------------------------------------------------------------------------
+_UNION_TAG = re.compile(r"^(power|table)$|Spec$|^list\[|^dict\[")
+
+
 def _loc(e: dict) -> str:
-    return ".".join(str(p) for p in e["loc"] if not str(p).startswith(("power", "table")))
+    """The dotted field of a validation error, without pydantic's union member tags."""
+    return ".".join(str(p) for p in e["loc"] if not _UNION_TAG.search(str(p)))
 
 
 def _format_error(err: ValidationError, source: str, schema=None) -> str:
@@ -173,6 +291,7 @@ def _format_error(err: ValidationError, source: str, schema=None) -> str:
     extra = [e for e in errors if e["type"] == "extra_forbidden"]
     e = (extra or errors)[0]  # a misspelt key explains the "missing" one it causes
     loc = _loc(e)
+    loc = loc if len(loc) <= 2 * EXCERPT else loc[:2 * EXCERPT] + "..."
     kind, value = e["type"], e.get("input")
     if kind == "extra_forbidden":
         parent, _, key = loc.rpartition(".")
@@ -186,13 +305,14 @@ def _format_error(err: ValidationError, source: str, schema=None) -> str:
         return f"{source}: missing required field {loc!r}"
     if kind in ("float_parsing", "float_type", "int_parsing", "int_type") and isinstance(
             value, str):
-        return (f"{source}: field {loc!r} has value {value!r}, which is not a plain number; "
+        return (f"{source}: field {loc!r} has value {excerpt(value)}, which is not a plain "
+                "number; "
                 "units belong in the key suffix (_m, _mps, _kn, _deg, _N ...), values are "
                 "numbers in that unit")
     msg = e["msg"].removeprefix("Value error, ")
     if not loc:  # a check across fields: its message names them
         return f"{source}: {msg}"
-    shown = "" if isinstance(value, dict) else f" has value {value!r}:"
+    shown = "" if isinstance(value, dict) else f" has value {excerpt(value)}:"
     return f"{source}: field {loc!r}{shown} {msg}".replace(": :", ":")
 
 
@@ -213,7 +333,12 @@ def validate(raw: dict[str, Any], source: str = "case") -> CaseSpec:
     try:
         return CaseSpec.model_validate(raw)
     except ValidationError as err:
-        raise CaseError(_format_error(err, source)) from None
+        text = _format_error(err, source)
+        top = [e for e in err.errors() if e["type"] == "extra_forbidden" and len(e["loc"]) == 1]
+        if "kind" not in raw and top:
+            text += " (a case without 'kind' is a single point mooring case; a turret, " \
+                    "mooring or hydro case says kind: turret, mooring or hydro)"
+        raise CaseError(text) from None
 
 
 def case_hash(spec: CaseSpec) -> str:
@@ -351,15 +476,60 @@ def _type_name(annotation) -> str:
         return "one of " + ", ".join(map(str, typing.get_args(annotation)))
     if _is_mapping(annotation):
         return "map"
-    text = str(annotation)
-    if annotation is bool:
-        return "true or false"
+    args = typing.get_args(annotation)
+    optional = type(None) in args and typing.get_origin(annotation) is not typing.Annotated
+    inner = [a for a in args if a is not type(None)] if optional else [annotation]
+    if inner == [bool]:
+        return "true or false" + (" (optional)" if optional else "")
+    text = str(inner[0] if len(inner) == 1 else annotation)
     if "Literal[" in text and "list" in text:
         return "list of " + text[text.index("Literal[") + 8:text.index("]")].replace("'", "")
     for key, name in (("list", "list of numbers"), ("int", "integer"), ("float", "number"),
                       ("str", "text")):
         if key in text:
-            return name + (" (optional)" if "None" in text else "")
+            return name + (" (optional)" if optional else "")
+    return text
+
+
+_BOUND_SIGNS = (("gt", ">"), ("ge", ">="), ("lt", "<"), ("le", "<="))
+
+
+def _constraints(annotation, metadata=()) -> list:
+    """The constraint objects (``annotated_types`` Gt, Ge, Lt, Le ...) of a field: its own
+    metadata and those inside ``Annotated`` parts of its annotation (``X | None``,
+    ``list[X]``, ``dict[str, X]``)."""
+    found = list(metadata)
+    for part in getattr(annotation, "__metadata__", ()):
+        found += list(getattr(part, "metadata", [part]))
+    for arg in typing.get_args(annotation):
+        if arg is not annotation and not isinstance(arg, str | int | float):
+            found += _constraints(arg)
+    return found
+
+
+def bounds_text(annotation, metadata=()) -> str:
+    """The allowed range of a numeric field, e.g. ``> 0, <= 1000`` ('' when unbounded)."""
+    limits: dict[str, float] = {}
+    for item in _constraints(annotation, metadata):
+        for name, _ in _BOUND_SIGNS:
+            value = getattr(item, name, None)
+            if isinstance(value, int | float) and name not in limits:
+                limits[name] = value
+    return ", ".join(f"{sign} {limits[name]:g}" for name, sign in _BOUND_SIGNS
+                     if name in limits)
+
+
+def _field_type(info) -> str:
+    """Type of a schema field with its allowed range and whether inf is allowed."""
+    text = _type_name(info.annotation)
+    bounds = bounds_text(info.annotation, info.metadata)
+    if bounds:
+        text += f", {bounds}"
+    numeric = "number" in text or text.startswith("map")
+    inf_ok = any(getattr(item, "allow_inf_nan", None) for item in
+                 _constraints(info.annotation, info.metadata))
+    if numeric:
+        text += ", or inf" if inf_ok else ", finite"
     return text
 
 
@@ -378,7 +548,7 @@ def field_docs(schema=None) -> list[tuple[str, str, str]]:
                         "\n")[0]))
                     walk(subs, key + ".")
                 else:
-                    rows.append((key, _type_name(info.annotation), info.description or ""))
+                    rows.append((key, _field_type(info), info.description or ""))
 
     walk([schema or CaseSpec], "")
     seen, unique = set(), []

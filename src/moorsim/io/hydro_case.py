@@ -106,20 +106,29 @@ def run_case(source: str, overrides: list[str] | None = None,
 
 def database_from(source: str, overrides: list[str] | None = None,
                   cache_dir: str | Path | None = None, t_max: float | None = None,
-                  progress=None) -> tuple[xr.Dataset, str]:
+                  progress=None, **settings: float | None) -> tuple[xr.Dataset, str]:
     """A hydrodynamic database and its name from a hydro case (bundled name or YAML: the
     panel method) or imported files (WAMIT output, a Capytaine NetCDF), with the
-    time-domain products derived (K to ``t_max`` [s] for imported data, default 60 s)."""
+    time-domain products derived (K to ``t_max`` [s] for imported data, default 60 s).
+    ``settings`` (``rho``, ``g``, ``ulen``, ``water_depth``; None: not given) are the run
+    settings of WAMIT files (:func:`moorsim.io.wamit.read_wamit`)."""
     from .registry import case_kind
 
     try:
         is_case = Path(source).suffix in (".yaml", ".yml") or case_kind(source) == "hydro"
     except CaseError:
         is_case = False
+    given = [k for k, v in settings.items() if v is not None]
     if is_case:
+        if given:
+            raise CaseError(f"{', '.join('--' + k.replace('_', '-') for k in given)}: for "
+                            "imported WAMIT files; a hydro case sets water_density_kgpm3, "
+                            "gravity_mps2 and its hull dimensions (use --set)")
         return run_case(source, overrides, cache_dir, progress)
     if overrides:
         raise CaseError("--set applies to hydro cases, not to imported files")
     from .hydro_sources import from_source
 
-    return derive(from_source(source), t_max or 60.0), Path(source).stem
+    if t_max is not None and not (math.isfinite(t_max) and t_max > 0):
+        raise CaseError(f"--t-max {t_max!r}: must be a positive finite time [s]")
+    return derive(from_source(source, **settings), t_max or 60.0), Path(source).stem

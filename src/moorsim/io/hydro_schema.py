@@ -4,24 +4,49 @@ water, a frequency grid and headings, an optional quay wall, and the time-domain
 
 from __future__ import annotations
 
-from typing import Literal
+import math
+from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
+from pydantic import AfterValidator, Field, model_validator
 
-from .schema import NonNegative, Positive, Strict
+from .schema import (
+    Coordinate,
+    Degrees,
+    Gravity,
+    HullLength,
+    Positive,
+    Radius,
+    Strict,
+    WaterDensity,
+)
+
+Frequency = Annotated[float, Field(gt=0, le=100.0)]  # [rad/s]
+MAX_DEPTH_M = 11000.0
+
+
+def _deep_or_depth(value: float) -> float:
+    """A finite depth up to the deepest ocean, or inf (deep water) [m]."""
+    if value > MAX_DEPTH_M and not math.isinf(value):
+        raise ValueError(f"a finite depth must be <= {MAX_DEPTH_M:g} m (inf: deep water)")
+    return value
+
+
+DeepOrDepth = Annotated[float, Field(gt=0, allow_inf_nan=True),
+                        AfterValidator(_deep_or_depth)]  # [m], <= 11000 or inf (deep)
+Time = Annotated[float, Field(gt=0, le=1e5)]  # [s]
 
 
 class HydroHullSpec(Strict):
     """The hull: a box barge or a ship from main particulars, or any mesh file."""
 
     shape: Literal["box", "ship", "mesh"] = Field(description="hull form")
-    length_m: Positive | None = Field(None, description="length [m] (box, ship)")
-    beam_m: Positive | None = Field(None, description="beam [m] (box, ship)")
-    draft_m: Positive | None = Field(None, description="draft [m] (box, ship)")
+    length_m: HullLength | None = Field(None, description="length [m] (box, ship)")
+    beam_m: HullLength | None = Field(None, description="beam [m] (box, ship)")
+    draft_m: HullLength | None = Field(None, description="draft [m] (box, ship)")
     block_coefficient: Positive | None = Field(None, le=1.0,
                                                description="ship: block coefficient [-]")
     mesh_file: str | None = Field(None, description="mesh: a file Capytaine reads (path)")
-    panel_size_m: Positive | None = Field(
+    panel_size_m: HullLength | None = Field(
         None, description="largest panel size [m] (default from the shortest wavelength)")
     lid: bool = Field(True, description="add a lid against irregular frequencies")
 
@@ -40,10 +65,10 @@ class FrequencySpec(Strict):
     """The frequency grid: evenly spaced, or listed; plus omega = infinity if the solver
     allows (radiation only)."""
 
-    omega_min_radps: Positive | None = Field(None, description="lowest frequency [rad/s]")
-    omega_max_radps: Positive | None = Field(None, description="highest frequency [rad/s]")
+    omega_min_radps: Frequency | None = Field(None, description="lowest frequency [rad/s]")
+    omega_max_radps: Frequency | None = Field(None, description="highest frequency [rad/s]")
     count: int | None = Field(None, ge=2, le=2000, description="number of frequencies")
-    values_radps: list[float] | None = Field(None, description="the frequencies [rad/s]")
+    values_radps: list[Frequency] | None = Field(None, description="the frequencies [rad/s]")
     infinite: bool = Field(True, description="also solve radiation at omega = infinity")
 
     @model_validator(mode="after")
@@ -73,7 +98,7 @@ class InertiaSpec(Strict):
     """Mass properties of the floating vessel for its free-floating motion RAO and the
     far-field mean drift force (no mooring, no viscous damping)."""
 
-    radii_of_gyration_m: list[NonNegative] = Field(
+    radii_of_gyration_m: list[Radius] = Field(
         min_length=3, max_length=3,
         description="radii of gyration (kxx, kyy, kzz) about the centre of gravity [m]")
     mass_kg: Positive | None = Field(
@@ -83,9 +108,9 @@ class InertiaSpec(Strict):
 class RetardationSpec(Strict):
     """Retardation functions K(t) and what is derived from them."""
 
-    t_max_s: Positive = Field(60.0, description="last time of K(t) [s]")
-    dt_s: Positive = Field(0.2, description="time step of K(t) [s]")
-    state_space_error: Positive = Field(0.05, le=0.5,
+    t_max_s: Time = Field(60.0, description="last time of K(t) [s]")
+    dt_s: Time = Field(0.2, description="time step of K(t) [s]")
+    state_space_error: Annotated[float, Field(gt=0, le=0.5)] = Field(0.05,
                                         description="state-space fit: relative error "
                                                     "target of K(t) [-]")
     state_space_max_order: int = Field(20, ge=2, le=60,
@@ -99,12 +124,13 @@ class HydroCaseSpec(Strict):
     name: str = Field(description="case name")
     description: str = Field("", description="what the case is")
     source: str = Field("", description="where the data come from")
-    water_density_kgpm3: Positive = Field(1025.0, description="sea water density [kg/m^3]")
-    gravity_mps2: Positive = Field(9.81, description="gravity [m/s^2]")
-    water_depth_m: Positive | None = Field(None, description="water depth [m] (omit: deep)")
+    water_density_kgpm3: WaterDensity = Field(1025.0, description="sea water density [kg/m^3]")
+    gravity_mps2: Gravity = Field(9.81, description="gravity [m/s^2]")
+    water_depth_m: DeepOrDepth | None = Field(
+        None, description="water depth [m], finite up to 11000 (omit or inf: deep water)")
     hull: HydroHullSpec = Field(description="the hull")
     frequencies: FrequencySpec = Field(description="frequency grid")
-    headings_deg: list[float] = Field(default_factory=lambda: [180.0],
+    headings_deg: list[Degrees] = Field(default_factory=lambda: [180.0],
                                       description="wave directions, towards [deg]")
     quay: QuaySpec | None = Field(None, description="quay wall (omit: open water)")
     inertia: InertiaSpec | None = Field(
@@ -112,14 +138,14 @@ class HydroCaseSpec(Strict):
                           "far-field mean drift force [N/m^2, N m/m^2] (omit: none)")
     retardation: RetardationSpec = Field(default_factory=RetardationSpec,
                                          description="retardation and state space")
-    center_of_mass_m: list[float] | None = Field(
+    center_of_mass_m: list[Coordinate] | None = Field(
         None, min_length=3, max_length=3,
         description="centre of gravity (x, y, z) [m] for hydrostatics (default: the "
                     "centre of buoyancy)")
-    rotation_center_m: list[float] = Field(
+    rotation_center_m: list[Coordinate] = Field(
         default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3,
         description="reference point of the rotations (x, y, z) [m]")
-    panels_per_wavelength: NonNegative = Field(
+    panels_per_wavelength: Annotated[float, Field(ge=0, le=100.0)] = Field(
         8.0, description="mesh resolution at the highest frequency [-]")
 
     @model_validator(mode="after")

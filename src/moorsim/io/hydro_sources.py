@@ -12,22 +12,43 @@ import xarray as xr
 from ..errors import CaseError
 from ..results.provenance import provenance
 
+WAMIT_SUFFIXES = (".1", ".3", ".3fk", ".3sc", ".hst")
+
 
 def is_wamit(source: str) -> bool:
-    """A WAMIT output: a ``.1`` file, or a prefix with a ``.1`` file next to it."""
+    """A WAMIT output: a ``.1`` or ``.3`` file, or a prefix with one of them beside it."""
     path = Path(source)
-    return path.suffix == ".1" and path.is_file() or path.with_name(path.name + ".1").is_file()
+    if path.suffix.lower() in (".1", ".3") and path.is_file():
+        return True
+    return any(path.with_name(path.name + s).is_file() for s in (".1", ".3"))
+
+
+def wamit_prefix(source: str) -> Path:
+    """The run prefix of a WAMIT file or prefix (``dir/run.1`` -> ``dir/run``)."""
+    path = Path(source)
+    if path.suffix.lower() in WAMIT_SUFFIXES and path.is_file():
+        return path.with_suffix("")
+    return path
 
 
 def from_source(source: str, **options) -> xr.Dataset:
-    """A database read from WAMIT files (prefix or ``.1`` path) or a Capytaine NetCDF."""
+    """A database read from WAMIT files (prefix or ``.1``/``.3`` path) or a Capytaine
+    NetCDF. ``options`` (``rho`` [kg/m^3], ``g`` [m/s^2], ``ulen`` [m], ``water_depth``
+    [m]; None: from the run's files) go to :func:`moorsim.io.wamit.read_wamit`; a NetCDF
+    is dimensional already and takes none."""
     path = Path(source)
+    given = {k: v for k, v in options.items() if v is not None}
     if is_wamit(source):
         from .wamit import read_wamit
 
-        ds = read_wamit(path.with_suffix("") if path.suffix == ".1" else path, **options)
+        ds = read_wamit(wamit_prefix(source), **given)
     elif path.suffix == ".nc" and path.is_file():
+        if given:
+            raise CaseError(f"{', '.join('--' + k for k in given)} apply to WAMIT files "
+                            f"only: {path.name} is a dimensional Capytaine NetCDF")
         ds = read_capytaine(path)
+    elif path.suffix == ".nc":
+        raise CaseError(f"hydro source {source!r}: no such file")
     else:
         raise CaseError(f"hydro source {source!r}: expected a hydro case, a WAMIT prefix or "
                         ".1 file, or a Capytaine NetCDF (.nc)")

@@ -20,6 +20,7 @@ from pathlib import Path
 
 from ..errors import CaseError, Unsupported
 from ..model.lines import Connector, LineType, MooringLine, MooringSystem, Segment
+from .casefile import read_text
 
 SECTION = re.compile(r"^-+\s*(.*?)\s*-*$")
 FIXED = {"fixed", "fix", "anchor"}
@@ -131,7 +132,7 @@ def read_moordyn(path: str | Path) -> MooringSystem:
     path = Path(path)
     if not path.is_file():
         raise CaseError(f"MoorDyn file {str(path)!r} not found")
-    sec = _sections(path.read_text())
+    sec = _sections(read_text(path, "MoorDyn file"))
     for need in ("TYPES", "POINTS", "LINES"):
         if need not in sec:
             raise CaseError(f"MoorDyn file {path.name!r}: no {need} section found")

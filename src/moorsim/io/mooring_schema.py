@@ -6,9 +6,21 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
-from .schema import NonNegative, Positive, Strict
+from .schema import (
+    Coordinate,
+    Degrees,
+    Depth,
+    Friction,
+    Gravity,
+    LineLength,
+    NonNegative,
+    Number,
+    Positive,
+    Strict,
+    WaterDensity,
+)
 
-Point = Annotated[list[float], Field(min_length=3, max_length=3)]
+Point = Annotated[list[Coordinate], Field(min_length=3, max_length=3)]
 
 
 class LineTypeSpec(Strict):
@@ -17,8 +29,9 @@ class LineTypeSpec(Strict):
     material: Literal["chain", "chain_studlink", "wire", "wire_fibre_core", "nylon",
                       "polyester", "polypropylene", "custom"] = Field(
         description="material (formulas in moorsim.lines.linetypes) or custom")
-    diameter_m: Positive = Field(description="nominal diameter [m] (custom: the "
-                                             "volume-equivalent diameter, for buoyancy)")
+    diameter_m: Annotated[float, Field(gt=0, le=2.0)] = Field(
+        description="nominal diameter [m] (custom: the volume-equivalent diameter, for "
+                    "buoyancy)")
     grade: Literal["ORQ", "R3", "R3S", "R4", "R4S", "R5"] = Field(
         "R4", description="chain grade for the breaking load")
     mass_kgpm: Positive | None = Field(None, description="custom: mass in air [kg/m]")
@@ -39,7 +52,7 @@ class SegmentSpec(Strict):
     """One segment of a multi-segment line."""
 
     type: str = Field(description="a key of line_types")
-    length_m: Positive = Field(description="unstretched length [m]")
+    length_m: LineLength = Field(description="unstretched length [m]")
 
 
 class ConnectorSpec(Strict):
@@ -55,14 +68,14 @@ class MooringLineSpec(Strict):
 
     name: str = Field(description="label")
     type: str | None = Field(None, description="a key of line_types (single segment)")
-    length_m: Positive | None = Field(None, description="unstretched length [m]")
+    length_m: LineLength | None = Field(None, description="unstretched length [m]")
     segments: list[SegmentSpec] | None = Field(None, description="segments from the anchor")
     connectors: list[ConnectorSpec] = Field(default_factory=list,
                                             description="one between each pair of segments")
     anchor_m: Point = Field(description="anchor (x, y, z) in earth axes [m]")
     fairlead_m: Point = Field(description="fairlead (x, y, z) [m] in body axes, or in "
                                           "turret axes when the case has a turret")
-    friction: NonNegative = Field(0.0, description="seabed Coulomb friction coefficient [-]")
+    friction: Friction = Field(0.0, description="seabed Coulomb friction coefficient [-]")
 
     @model_validator(mode="after")
     def _shape(self) -> MooringLineSpec:
@@ -84,8 +97,8 @@ class MooringLineSpec(Strict):
 class TurretSpec(Strict):
     """Turret on the hull: its centre in body axes, free on its bearing or locked."""
 
-    x_m: float = Field(description="turret centre ahead of the CG [m]")
-    y_m: float = Field(0.0, description="turret centre to port of the CG [m]")
+    x_m: Coordinate = Field(description="turret centre ahead of the CG [m]")
+    y_m: Coordinate = Field(0.0, description="turret centre to port of the CG [m]")
     locked: bool = Field(False, description="true: the turret turns with the hull")
     inertia_kgm2: Positive | None = Field(
         None, description="turret yaw inertia [kg m^2]; needed for dynamics of a free turret")
@@ -98,8 +111,8 @@ class SteadyLoadSpec(Strict):
 
     name: str = Field("steady", description="label, e.g. current, wind, drift")
     force_N: NonNegative = Field(0.0, description="horizontal force [N]")
-    direction_deg: float = Field(0.0, description="direction the force acts towards [deg]")
-    moment_Nm: float = Field(0.0, description="yaw moment about the CG [N m]")
+    direction_deg: Degrees = Field(0.0, description="direction the force acts towards [deg]")
+    moment_Nm: Number = Field(0.0, description="yaw moment about the CG [N m]")
 
 
 class HydrostaticsSpec(Strict):
@@ -108,7 +121,7 @@ class HydrostaticsSpec(Strict):
     c33_Npm: Positive = Field(description="heave stiffness rho g A_wp [N/m]")
     c44_Nmprad: Positive = Field(description="roll stiffness rho g V GM_T [N m/rad]")
     c55_Nmprad: Positive = Field(description="pitch stiffness rho g V GM_L [N m/rad]")
-    c35_Nprad: float = Field(0.0, description="heave-pitch coupling [N/rad] (= C53 [N m/m])")
+    c35_Nprad: Number = Field(0.0, description="heave-pitch coupling [N/rad] (= C53 [N m/m])")
 
 
 class HullSpec(Strict):
@@ -131,9 +144,9 @@ class MooringCaseSpec(Strict):
     name: str = Field(description="case name")
     description: str = Field("", description="what the case is")
     source: str = Field("", description="where the data come from")
-    water_density_kgpm3: Positive = Field(1025.0, description="sea water density [kg/m^3]")
-    gravity_mps2: Positive = Field(9.80665, description="gravity [m/s^2]")
-    depth_m: Positive = Field(description="water depth [m]")
+    water_density_kgpm3: WaterDensity = Field(1025.0, description="sea water density [kg/m^3]")
+    gravity_mps2: Gravity = Field(9.80665, description="gravity [m/s^2]")
+    depth_m: Depth = Field(description="water depth [m]")
     line_types: dict[str, LineTypeSpec] = Field(description="line types by name")
     lines: list[MooringLineSpec] = Field(min_length=1, description="the mooring lines")
     turret: TurretSpec | None = Field(None, description="turret; omit for spread mooring")

@@ -133,8 +133,9 @@ KINDS: dict[str, Kind] = {
 def kind_of(raw: Mapping[str, Any]) -> str:
     """The kind of a raw case mapping (no ``kind`` key: an SPM case)."""
     kind = raw.get("kind", "spm")
-    if kind not in KINDS:
-        raise CaseError(f"field 'kind' has value {kind!r}; allowed: {', '.join(KINDS)}")
+    if not isinstance(kind, str) or kind not in KINDS:
+        raise CaseError(f"field 'kind' has value {casefile.excerpt(kind)}; allowed: "
+                        f"{', '.join(KINDS)}")
     return kind
 
 
@@ -258,7 +259,8 @@ def is_moordyn(name_or_path: str) -> bool:
     path = Path(name_or_path)
     if not path.is_file() or path.suffix in (".yaml", ".yml"):
         return False
-    head = path.read_text(errors="replace")[:4000].upper()
+    with path.open("rb") as f:
+        head = f.read(4000).decode("utf-8", errors="replace").upper()
     return "LINE TYPES" in head or "LINE DICTIONARY" in head
 
 

@@ -7,14 +7,40 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-Positive = Annotated[float, Field(gt=0)]
-NonNegative = Annotated[float, Field(ge=0)]
+# Bounds of case-file numbers (``moorsim cases --fields`` shows each field's). Every number
+# is finite (NaN and inf are refused, except where a field documents inf) and of magnitude
+# at most MAX; the physical quantities have tighter physical bounds.
+MAX = 1e15  # largest magnitude of any number (SI or prime) [-]
+Positive = Annotated[float, Field(gt=0, le=MAX)]
+NonNegative = Annotated[float, Field(ge=0, le=MAX)]
+Number = Annotated[float, Field(ge=-MAX, le=MAX)]
+HullLength = Annotated[float, Field(gt=0, le=1000.0)]  # length, beam, draft of a hull [m]
+LineLength = Annotated[float, Field(gt=0, le=1e5)]  # a hawser or line [m]
+Depth = Annotated[float, Field(gt=0, le=11000.0)]  # water depth [m]
+Coordinate = Annotated[float, Field(ge=-1e5, le=1e5)]  # a position [m]
+CurrentMps = Annotated[float, Field(ge=0, le=10.0)]  # current speed [m/s]
+CurrentKn = Annotated[float, Field(ge=0, le=20.0)]  # current speed [kn]
+WindMps = Annotated[float, Field(ge=0, le=100.0)]  # wind speed [m/s]
+WindKn = Annotated[float, Field(ge=0, le=200.0)]  # wind speed [kn]
+Degrees = Annotated[float, Field(ge=-360.0, le=360.0)]  # an angle [deg]
+Radians = Annotated[float, Field(ge=-6.2832, le=6.2832)]  # an angle [rad]
+WaterDensity = Annotated[float, Field(ge=500.0, le=2000.0)]  # [kg/m^3]
+Gravity = Annotated[float, Field(gt=0, le=30.0)]  # [m/s^2]
+Area = Annotated[float, Field(gt=0, le=1e7)]  # a projected or wetted area [m^2]
+Fraction = Annotated[float, Field(gt=0, le=1.0)]  # a share, e.g. a block coefficient [-]
+Ratio = Annotated[float, Field(gt=0, le=1000.0)]  # a ratio of lengths [-]
+Radius = Annotated[float, Field(ge=0, le=1000.0)]  # a radius on the hull [m]
+ForceCoefficient = Annotated[float, Field(ge=-10, le=10)]  # a load coefficient [-]
+Velocity = Annotated[float, Field(ge=-50, le=50)]  # a vessel velocity [m/s]
+YawRate = Annotated[float, Field(ge=-10, le=10)]  # [rad/s]
+AirDensity = Annotated[float, Field(gt=0, le=5.0)]  # [kg/m^3]
+Friction = Annotated[float, Field(ge=0, le=10.0)]  # a Coulomb friction coefficient [-]
 
 
 class Strict(BaseModel):
-    """Base: unknown keys are errors, instances are frozen."""
+    """Base: unknown keys are errors, numbers must be finite, instances are frozen."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 def _one_of(obj: BaseModel, names: tuple[str, ...], required: bool = True) -> None:
@@ -29,20 +55,20 @@ class AddedMassSpec(Strict):
     """Acceleration derivatives: kg, kg m, kg m^2 (normalisation si) or prime values
     X_udot/(rho/2 L^3), Y_rdot/(rho/2 L^4), N_rdot/(rho/2 L^5) (normalisation bernitsas1986)."""
 
-    X_udot: float = Field(0.0, description="surge added-mass derivative [kg | rho/2 L^3]")
-    Y_vdot: float = Field(0.0, description="sway added-mass derivative [kg | rho/2 L^3]")
-    Y_rdot: float = Field(0.0, description="sway-yaw coupling derivative [kg m | rho/2 L^4]")
-    N_vdot: float = Field(0.0, description="yaw-sway coupling derivative [kg m | rho/2 L^4]")
-    N_rdot: float = Field(0.0, description="yaw added-inertia derivative [kg m^2 | rho/2 L^5]")
+    X_udot: Number = Field(0.0, description="surge added-mass derivative [kg | rho/2 L^3]")
+    Y_vdot: Number = Field(0.0, description="sway added-mass derivative [kg | rho/2 L^3]")
+    Y_rdot: Number = Field(0.0, description="sway-yaw coupling derivative [kg m | rho/2 L^4]")
+    N_vdot: Number = Field(0.0, description="yaw-sway coupling derivative [kg m | rho/2 L^4]")
+    N_rdot: Number = Field(0.0, description="yaw added-inertia derivative [kg m^2 | rho/2 L^5]")
 
 
 class ExpansionSpec(Strict):
     """Taylor coefficients keyed by monomial (``v``, ``vvr``, ``u|u|``, ``0``): SI
     [N or N m per unit of the monomial] or prime values of the declared normalisation."""
 
-    X: dict[str, float] = Field(default_factory=dict, description="surge force terms")
-    Y: dict[str, float] = Field(default_factory=dict, description="sway force terms")
-    N: dict[str, float] = Field(default_factory=dict, description="yaw moment terms")
+    X: dict[str, Number] = Field(default_factory=dict, description="surge force terms")
+    Y: dict[str, Number] = Field(default_factory=dict, description="sway force terms")
+    N: dict[str, Number] = Field(default_factory=dict, description="yaw moment terms")
 
 
 class ManoeuvringSpec(Strict):
@@ -51,9 +77,9 @@ class ManoeuvringSpec(Strict):
     normalisation: Literal["si", "bernitsas1986"] = Field(
         description="'si': dimensional values; 'bernitsas1986': prime system of that paper "
                     "(lengths L, velocities U, forces rho/2 L^2 U^2)")
-    reference_speed_mps: Positive | None = Field(
+    reference_speed_mps: Annotated[float, Field(gt=0, le=50.0)] | None = Field(
         None, description="speed U of the prime system [m/s] (bernitsas1986)")
-    reference_speed_kn: Positive | None = Field(
+    reference_speed_kn: Annotated[float, Field(gt=0, le=100.0)] | None = Field(
         None, description="speed U of the prime system [kn] (bernitsas1986)")
     mass: Positive = Field(description="vessel mass [kg | rho/2 L^3]")
     yaw_inertia: Positive = Field(description="yaw moment of inertia about the CG "
@@ -75,9 +101,9 @@ class VesselSpec(Strict):
     """The moored vessel."""
 
     name: str = Field("vessel", description="label")
-    length_m: Positive = Field(description="length L [m] (scale of the prime system)")
-    fairlead_x_m: float = Field(description="fairlead ahead of the CG, body x [m]")
-    fairlead_y_m: float = Field(0.0, description="fairlead to port of the CG, body y [m]")
+    length_m: HullLength = Field(description="length L [m] (scale of the prime system)")
+    fairlead_x_m: Coordinate = Field(description="fairlead ahead of the CG, body x [m]")
+    fairlead_y_m: Coordinate = Field(0.0, description="fairlead to port of the CG, body y [m]")
     rudder_deg: float = Field(0.0, ge=-45, le=45, description="fixed rudder angle [deg]")
     manoeuvring: ManoeuvringSpec
 
@@ -86,17 +112,17 @@ class PowerLawSpec(Strict):
     """Synthetic rope ``T = Sb p eps^q`` (eqs. 15-17), slack for eps <= 0."""
 
     law: Literal["power"]
-    working_length_m: Positive = Field(description="unstretched working length lw [m]")
+    working_length_m: LineLength = Field(description="unstretched working length lw [m]")
     breaking_strength_N: Positive = Field(description="average breaking strength Sb [N]")
     p: Positive = Field(description="empirical constant p [-]")
-    q: Annotated[float, Field(ge=1)] = Field(description="empirical exponent q [-] (>= 1)")
+    q: Annotated[float, Field(ge=1, le=10)] = Field(description="empirical exponent q [-]")
 
 
 class TableSpec(Strict):
     """Tabulated load-elongation curve, monotone cubic between points."""
 
     law: Literal["table"]
-    working_length_m: Positive = Field(description="unstretched working length lw [m]")
+    working_length_m: LineLength = Field(description="unstretched working length lw [m]")
     strain: list[NonNegative] = Field(description="strain points (l - lw)/lw [-], from 0")
     tension_N: list[NonNegative] = Field(description="tension at each strain point [N]")
     breaking_strength_N: Positive | None = Field(None, description="breaking strength [N]")
@@ -116,18 +142,18 @@ class TableSpec(Strict):
 class TerminalSpec(Strict):
     """Fixed mooring terminal in earth axes."""
 
-    x_m: float = Field(0.0, description="earth x [m]")
-    y_m: float = Field(0.0, description="earth y [m]")
+    x_m: Coordinate = Field(0.0, description="earth x [m]")
+    y_m: Coordinate = Field(0.0, description="earth y [m]")
 
 
 class FlowSpec(Strict):
     """A uniform flow: speed (m/s or kn) and the direction it goes towards (deg or rad),
     counter-clockwise from earth x."""
 
-    speed_mps: NonNegative | None = Field(None, description="speed [m/s]")
-    speed_kn: NonNegative | None = Field(None, description="speed [kn]")
-    direction_deg: float | None = Field(None, description="direction towards [deg]")
-    direction_rad: float | None = Field(None, description="direction towards [rad]")
+    speed_mps: WindMps | None = Field(None, description="speed [m/s]")
+    speed_kn: WindKn | None = Field(None, description="speed [kn]")
+    direction_deg: Degrees | None = Field(None, description="direction towards [deg]")
+    direction_rad: Radians | None = Field(None, description="direction towards [rad]")
 
     @model_validator(mode="after")
     def _units(self) -> FlowSpec:
@@ -139,14 +165,17 @@ class FlowSpec(Strict):
 class CurrentSpec(FlowSpec):
     """Uniform current; direction it flows towards, counter-clockwise from earth x."""
 
+    speed_mps: CurrentMps | None = Field(None, description="speed [m/s]")
+    speed_kn: CurrentKn | None = Field(None, description="speed [kn]")
+
 
 class WindCoefficientsSpec(Strict):
     """Wind coefficients against the angle of attack (wind from, CCW from the bow)."""
 
-    attack_deg: list[float] = Field(description="angle of attack [deg], 0 = head wind")
-    cx: list[float] = Field(description="C_X [-] on the transverse area")
-    cy: list[float] = Field(description="C_Y [-] on the lateral area")
-    cz: list[float] = Field(description="C_Z [-] on lateral area times L")
+    attack_deg: list[Degrees] = Field(description="angle of attack [deg], 0 = head wind")
+    cx: list[ForceCoefficient] = Field(description="C_X [-] on the transverse area")
+    cy: list[ForceCoefficient] = Field(description="C_Y [-] on the lateral area")
+    cz: list[ForceCoefficient] = Field(description="C_Z [-] on lateral area times L")
 
     @model_validator(mode="after")
     def _lengths(self) -> WindCoefficientsSpec:
@@ -158,9 +187,9 @@ class WindCoefficientsSpec(Strict):
 class WindSpec(FlowSpec):
     """Steady wind, eqs. (18)-(20); direction it blows towards."""
 
-    air_density_kgpm3: Positive = Field(1.225, description="air density [kg/m^3]")
-    transverse_area_m2: Positive = Field(description="transverse projected area A_T [m^2]")
-    lateral_area_m2: Positive = Field(description="lateral projected area A_L [m^2]")
+    air_density_kgpm3: AirDensity = Field(1.225, description="air density [kg/m^3]")
+    transverse_area_m2: Area = Field(description="transverse projected area A_T [m^2]")
+    lateral_area_m2: Area = Field(description="lateral projected area A_L [m^2]")
     coefficients: WindCoefficientsSpec
 
 
@@ -168,9 +197,9 @@ class DriftSpec(Strict):
     """Steady mean wave drift force (earth frame) and yaw moment."""
 
     force_N: NonNegative = Field(description="magnitude [N]")
-    direction_deg: float | None = Field(None, description="direction towards [deg]")
-    direction_rad: float | None = Field(None, description="direction towards [rad]")
-    moment_Nm: float = Field(0.0, description="yaw moment about the CG [N m]")
+    direction_deg: Degrees | None = Field(None, description="direction towards [deg]")
+    direction_rad: Radians | None = Field(None, description="direction towards [rad]")
+    moment_Nm: Number = Field(0.0, description="yaw moment about the CG [N m]")
 
     @model_validator(mode="after")
     def _units(self) -> DriftSpec:
@@ -183,17 +212,17 @@ class InitialSpec(Strict):
 
     from_equilibrium: Annotated[int, Field(ge=1)] | None = Field(
         None, description="start from equilibrium number k (1-based) plus offsets")
-    x_m: float | None = Field(None, description="CG earth x [m]")
-    y_m: float | None = Field(None, description="CG earth y [m]")
-    psi_deg: float | None = Field(None, description="heading [deg]")
-    psi_rad: float | None = Field(None, description="heading [rad]")
-    dx_m: float = Field(0.0, description="offset of x from the equilibrium [m]")
-    dy_m: float = Field(0.0, description="offset of y from the equilibrium [m]")
-    dpsi_deg: float = Field(0.0, description="offset of the heading [deg]")
-    u_mps: float | None = Field(None, description="surge velocity relative to water [m/s]; "
+    x_m: Coordinate | None = Field(None, description="CG earth x [m]")
+    y_m: Coordinate | None = Field(None, description="CG earth y [m]")
+    psi_deg: Degrees | None = Field(None, description="heading [deg]")
+    psi_rad: Radians | None = Field(None, description="heading [rad]")
+    dx_m: Coordinate = Field(0.0, description="offset of x from the equilibrium [m]")
+    dy_m: Coordinate = Field(0.0, description="offset of y from the equilibrium [m]")
+    dpsi_deg: Degrees = Field(0.0, description="offset of the heading [deg]")
+    u_mps: Velocity | None = Field(None, description="surge velocity relative to water [m/s]; "
                                                   "omitted: at rest over ground")
-    v_mps: float | None = Field(None, description="sway velocity relative to water [m/s]")
-    r_radps: float = Field(0.0, description="yaw rate [rad/s]")
+    v_mps: Velocity | None = Field(None, description="sway velocity relative to water [m/s]")
+    r_radps: YawRate = Field(0.0, description="yaw rate [rad/s]")
 
     @model_validator(mode="after")
     def _complete(self) -> InitialSpec:
@@ -224,7 +253,7 @@ class CaseSpec(Strict):
     name: str = Field(description="case name")
     description: str = Field("", description="what the case is")
     source: str = Field("", description="where the data come from")
-    water_density_kgpm3: Positive = Field(1025.0, description="sea water density [kg/m^3]")
+    water_density_kgpm3: WaterDensity = Field(1025.0, description="sea water density [kg/m^3]")
     vessel: VesselSpec
     hawser: Annotated[PowerLawSpec | TableSpec, Field(discriminator="law")]
     terminal: TerminalSpec = Field(default_factory=TerminalSpec)

@@ -79,17 +79,22 @@ def _pretension(spec: TurretCaseSpec, model: LeiteCurrentModel, mbl: float) -> f
     return p.resistance_multiple * resistance
 
 
-def _wind(spec: TurretCaseSpec):
-    w = spec.wind
+def wind_model(w, length_m: float):
+    """The wind coefficient model of a wind block (OCIMF 1977 or Blendermann 1994) for a
+    hull of ``length_m``; None without one."""
     if w is None:
         return None
     from ..physics import wind_coefficients as wc
 
     if w.model == "blendermann1994":
         return wc.blendermann_preset(w.preset, w.frontal_area_m2, w.lateral_area_m2,
-                                     spec.hull.length_m, w.lever_m)
+                                     length_m, w.lever_m)
     return wc.OcimfWindModel(w.model.split("-")[1], w.frontal_area_m2, w.lateral_area_m2,
-                             spec.hull.length_m)
+                             length_m)
+
+
+def _wind(spec: TurretCaseSpec):
+    return wind_model(spec.wind, spec.hull.length_m)
 
 
 def to_turret(spec: TurretCaseSpec) -> MooredCase:

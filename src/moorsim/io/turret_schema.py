@@ -4,23 +4,43 @@ set by their horizontal pretension (Garza-Rios & Bernitsas 1997)."""
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
 from .mooring_schema import LineTypeSpec
-from .schema import NonNegative, Positive, Strict, _one_of
+from .schema import (
+    Area,
+    Coordinate,
+    CurrentKn,
+    CurrentMps,
+    Degrees,
+    Depth,
+    Fraction,
+    Gravity,
+    HullLength,
+    LineLength,
+    NonNegative,
+    Number,
+    Positive,
+    Radius,
+    Ratio,
+    Strict,
+    WaterDensity,
+    WindMps,
+    _one_of,
+)
 
 
 class TurretHullSpec(Strict):
     """Main particulars and inertia; added masses default to Clarke et al. (1983)."""
 
-    length_m: Positive = Field(description="waterline length L [m]")
-    beam_m: Positive = Field(description="beam B [m]")
-    draft_m: Positive = Field(description="draft T [m]")
-    block_coefficient: Positive = Field(le=1.0, description="block coefficient C_B [-]")
+    length_m: HullLength = Field(description="waterline length L [m]")
+    beam_m: HullLength = Field(description="beam B [m]")
+    draft_m: HullLength = Field(description="draft T [m]")
+    block_coefficient: Fraction = Field(description="block coefficient C_B [-]")
     displacement_kg: Positive = Field(description="displacement mass [kg]")
-    yaw_gyradius_L: Positive = Field(0.25, description="yaw radius of gyration / L [-]")
+    yaw_gyradius_L: Fraction = Field(0.25, description="yaw radius of gyration / L [-]")
     added_mass_surge_kg: NonNegative | None = Field(
         None, description="surge added mass [kg] (default 0.05 x displacement)")
     added_mass_sway_kg: NonNegative | None = Field(
@@ -36,9 +56,9 @@ class CurrentModelSpec(Strict):
 
     model: Literal["leite1998", "crossflow-strip", "derivatives"] = Field(
         "leite1998", description="current load model")
-    wetted_area_m2: Positive | None = Field(
+    wetted_area_m2: Area | None = Field(
         None, description="wetted hull area S [m^2] (leite1998, crossflow-strip)")
-    cross_flow_cy: Positive | None = Field(
+    cross_flow_cy: Annotated[float, Field(gt=0, le=10.0)] | None = Field(
         None, description="leite1998: beam-current drag coefficient C_Y [-]; "
                           "crossflow-strip: 2-D drag C_D [-] (default Hoerner at B/2T)")
     cross_flow_lever_L: float = Field(0.05, ge=-0.5, le=0.5,
@@ -46,11 +66,11 @@ class CurrentModelSpec(Strict):
                                                   "cross-flow force [-]")
     lift: bool = Field(True, description="crossflow-strip: add Clarke's lift and the Munk "
                                          "moment (the strip integral has neither)")
-    X: dict[str, float] = Field(default_factory=dict,
+    X: dict[str, Number] = Field(default_factory=dict,
                                 description="derivatives: surge terms [SI: N per unit]")
-    Y: dict[str, float] = Field(default_factory=dict,
+    Y: dict[str, Number] = Field(default_factory=dict,
                                 description="derivatives: sway terms [SI: N per unit]")
-    N: dict[str, float] = Field(default_factory=dict,
+    N: dict[str, Number] = Field(default_factory=dict,
                                 description="derivatives: yaw terms [SI: N m per unit]")
 
     @model_validator(mode="after")
@@ -67,8 +87,8 @@ class CurrentModelSpec(Strict):
 class TurretCurrentSpec(Strict):
     """Uniform current: speed (m/s or knots) and the direction it flows towards."""
 
-    speed_mps: NonNegative | None = Field(None, description="current speed [m/s]")
-    speed_kn: NonNegative | None = Field(None, description="current speed [kn]")
+    speed_mps: CurrentMps | None = Field(None, description="current speed [m/s]")
+    speed_kn: CurrentKn | None = Field(None, description="current speed [kn]")
     direction_deg: float = Field(180.0, ge=-360.0, le=360.0,
                                  description="direction the current flows towards [deg]")
 
@@ -84,12 +104,12 @@ class TurretWindSpec(Strict):
     model: Literal["ocimf1977-loaded", "ocimf1977-ballast", "blendermann1994"] = Field(
         description="wind coefficient model")
     preset: str = Field("tanker-loaded", description="blendermann1994: vessel type preset")
-    speed_mps: NonNegative = Field(description="wind speed at 10 m [m/s]")
+    speed_mps: WindMps = Field(description="wind speed at 10 m [m/s]")
     direction_deg: float = Field(180.0, ge=-360.0, le=360.0,
                                  description="direction the wind blows towards [deg]")
-    frontal_area_m2: Positive = Field(description="frontal projected area A_F [m^2]")
-    lateral_area_m2: Positive = Field(description="lateral projected area A_L [m^2]")
-    lever_m: float = Field(0.0, description="blendermann1994: lateral area centre ahead "
+    frontal_area_m2: Area = Field(description="frontal projected area A_F [m^2]")
+    lateral_area_m2: Area = Field(description="lateral projected area A_L [m^2]")
+    lever_m: Coordinate = Field(0.0, description="blendermann1994: lateral area centre ahead "
                                             "of midship s_L [m]")
 
 
@@ -98,9 +118,9 @@ class TurretSpec(Strict):
 
     x_L: float | None = Field(None, ge=-0.5, le=0.5,
                               description="turret centre ahead of the CG / L [-]")
-    x_m: float | None = Field(None, description="turret centre ahead of the CG [m]")
-    radius_m: NonNegative = Field(description="fairlead circle radius [m]")
-    fairlead_z_m: float | None = Field(None, le=0.0,
+    x_m: Coordinate | None = Field(None, description="turret centre ahead of the CG [m]")
+    radius_m: Radius = Field(description="fairlead circle radius [m]")
+    fairlead_z_m: Annotated[float, Field(ge=-1e4, le=0.0)] | None = Field(None,
                                        description="fairlead height [m] (default -draft)")
     inertia_kgm2: Positive = Field(1e9, description="turret yaw inertia [kg m^2]")
     damping_Nmsprad: NonNegative = Field(1e9, description="bearing damping tau [N m s/rad]")
@@ -131,12 +151,12 @@ class LegsSpec(Strict):
     """Identical catenary legs from the turret, spread evenly or at given angles."""
 
     count: int = Field(4, ge=1, le=64, description="number of legs")
-    first_angle_deg: float = Field(45.0, description="bearing of leg 1 from the bow, "
+    first_angle_deg: Degrees = Field(45.0, description="bearing of leg 1 from the bow, "
                                                      "counter-clockwise [deg]")
-    angles_deg: list[float] | None = Field(None, description="bearings of every leg [deg] "
+    angles_deg: list[Degrees] | None = Field(None, description="bearings of every leg [deg] "
                                                              "(overrides count)")
-    length_m: Positive | None = Field(None, description="unstretched leg length [m]")
-    length_over_depth: Positive | None = Field(None, description="leg length / depth [-]")
+    length_m: LineLength | None = Field(None, description="unstretched leg length [m]")
+    length_over_depth: Ratio | None = Field(None, description="leg length / depth [-]")
     line_type: LineTypeSpec = Field(description="the legs' line type")
     pretension: PretensionSpec = Field(description="horizontal pretension of each leg")
     drag: bool = Field(False, description="quasi-static line drag in the current")
@@ -156,9 +176,9 @@ class TurretCaseSpec(Strict):
     name: str = Field(description="case name")
     description: str = Field("", description="what the case is")
     source: str = Field("", description="where the data come from")
-    water_density_kgpm3: Positive = Field(1025.0, description="sea water density [kg/m^3]")
-    gravity_mps2: Positive = Field(9.80665, description="gravity [m/s^2]")
-    depth_m: Positive = Field(description="water depth h [m]")
+    water_density_kgpm3: WaterDensity = Field(1025.0, description="sea water density [kg/m^3]")
+    gravity_mps2: Gravity = Field(9.80665, description="gravity [m/s^2]")
+    depth_m: Depth = Field(description="water depth h [m]")
     hull: TurretHullSpec = Field(description="hull particulars and inertia")
     current_model: CurrentModelSpec = Field(description="current load model")
     current: TurretCurrentSpec = Field(description="the current")

@@ -22,7 +22,7 @@ from ..model.floating import FloatingBody, VesselCase
 from ..physics import waves as wv
 from .vessel_schema import DOF_NAMES, VesselCaseSpec
 
-DERIVED_FORMAT = 1  # bump when derive() gives other results for the same inputs
+DERIVED_FORMAT = 2  # bump when derive() gives other results for the same inputs
 
 
 def base_dir(source: str) -> Path:
@@ -168,10 +168,25 @@ def to_vessel(spec: VesselCaseSpec, source: str) -> VesselCase:
         lines = mooring_lines(m.depth_m, m.line_types, m.lines,
                               rho=float(db.attrs.get("rho", 1025.0)),
                               g=float(db.attrs.get("g", wv.G)))
+    wind = spec.wind
+    gust = None
+    if wind is not None and wind.spectrum != "none":
+        from ..physics.wind import gusts
+
+        gust = gusts(wind.spectrum, wind.speed_mps, wind.n_components, *wind.f_range_hz,
+                     wind.seed, wind.height_m)
+    from .turret_case import wind_model
+
     return VesselCase(spec.name, body_of(spec, db), waves_of(spec, db), spec.radiation,
-                      spec.hydro.kernel_t_max_s, mooring=lines, trim=m.trim,
+                      spec.hydro.kernel_t_max_s,
+                      drift=spec.waves.drift if spec.waves else "mean",
+                      mooring=lines, trim=m.trim,
                       mooring_stiffness=_diag(m.stiffness),
                       current_speed_mps=spec.current.speed_mps,
                       current_direction_rad=math.radians(spec.current.direction_deg),
+                      wind_model=wind_model(wind, wind.hull_length_m) if wind else None,
+                      wind_speed_mps=wind.speed_mps if wind else 0.0,
+                      wind_direction_rad=math.radians(wind.direction_deg) if wind else 0.0,
+                      gusts=gust,
                       length_m=spec.body.length_m, wave_point_m=point, simulation=settings,
                       method=sim.method, spec=spec)

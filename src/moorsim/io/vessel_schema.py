@@ -9,6 +9,7 @@ from pydantic import Field, model_validator
 
 from .mooring_schema import LineTypeSpec, MooringLineSpec
 from .schema import NonNegative, Positive, Strict
+from .turret_schema import TurretWindSpec
 
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 Dof = Literal["surge", "sway", "heave", "roll", "pitch", "yaw"]
@@ -111,6 +112,9 @@ class WavesSpec(Strict):
                                   "in equal bins")
     seed: Annotated[int, Field(ge=0)] = Field(1, description="seed of the random phases")
     ramp_s: NonNegative = Field(0.0, description="start-up ramp of the wave loads [s]")
+    drift: Literal["mean", "newman", "none"] = Field(
+        "mean", description="wave drift from the database's mean drift coefficients: the "
+                            "mean, Newman's slowly varying drift, or none")
     point_m: Annotated[list[Finite], Field(min_length=2, max_length=2)] | None = Field(
         None, description="earth (x, y) [m] where the wave elevation is also output")
 
@@ -133,6 +137,21 @@ class VesselCurrentSpec(Strict):
 
     speed_mps: NonNegative = Field(0.0, description="speed [m/s]")
     direction_deg: Finite = Field(0.0, description="direction it flows towards [deg]")
+
+
+class VesselWindSpec(TurretWindSpec):
+    """Wind: a coefficient model at the relative wind angle, a mean speed at the
+    reference height and, with a spectrum, gusts."""
+
+    hull_length_m: Positive = Field(description="hull length of the coefficient model [m]")
+    spectrum: Literal["none", "api", "npd", "davenport"] = Field(
+        "none", description="gust spectrum (none: steady wind)")
+    height_m: Positive = Field(10.0, description="reference height of the speed [m]")
+    n_components: Annotated[int, Field(ge=1, le=10000)] = Field(
+        200, description="gust components")
+    f_range_hz: Annotated[list[Positive], Field(min_length=2, max_length=2)] = Field(
+        [0.0005, 0.5], description="frequency range of the gusts [Hz]")
+    seed: Annotated[int, Field(ge=0)] = Field(2, description="seed of the gust phases")
 
 
 class VesselMooringSpec(Strict):
@@ -196,6 +215,7 @@ class VesselCaseSpec(Strict):
     body: BodySpec
     waves: WavesSpec | None = Field(None, description="the sea (none: calm water)")
     current: VesselCurrentSpec = Field(default_factory=VesselCurrentSpec)
+    wind: VesselWindSpec | None = Field(None, description="wind (optional)")
     mooring: VesselMooringSpec = Field(default_factory=VesselMooringSpec)
     radiation: Literal["state-space", "convolution"] = Field(
         "state-space", description="radiation memory: the state-space fit (fast) or the "

@@ -62,6 +62,7 @@ import xarray as xr
 
 from ..errors import CaseError, ResultFileError, Unsupported
 from ..hydro.database import DOFS, empty_database
+from ..hydro.scales import mode_scales, significant_modes
 
 LOG = logging.getLogger(__name__)
 
@@ -76,6 +77,8 @@ EXCITATION = {"3": "excitation_force", "3fk": "Froude_Krylov_force",
 DATA_KINDS = ("1", *EXCITATION, "hst")
 INPUT_KINDS = ("gdf", "pot", "cfg", "out")
 NUM = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eEdD][-+]?\d+)?"
+DAMPING_NOISE = 1e-5  # negative B_ii not reported, relative to the mode's largest |B_ii|
+DAMPING_WARN = 1e-2  # negative B_ii beyond this share of the largest: a warning (else info)
 _E = "{:17.9E}"  # 10 significant digits: round trips to 5e-10 relative
 
 
@@ -177,8 +180,25 @@ def _check_column(column: str) -> PeriodColumn:
 
 @dataclass(frozen=True)
 class _Row:
+    """A numeric row: its line number, values and the half unit of the last printed
+    digit of its first column (the precision the file gives the period or frequency)."""
+
     line: int
     values: tuple[float, ...]
+    precision: float = 0.0
+
+
+_MANTISSA = re.compile(r"[-+]?\d*\.?(\d*)(?:[eEdD]([-+]?\d+))?$")
+
+
+def _printed_precision(text: str) -> float:
+    """Half a unit of the last digit of a printed number (``0.314159E+03``: 5e-4)."""
+    match = _MANTISSA.match(text)
+    if match is None:
+        return 0.0
+    decimals = len(match.group(1))
+    exponent = int(match.group(2)) if match.group(2) else 0
+    return 0.5 * 10.0 ** (exponent - decimals)
 
 
 def _numeric_rows(path: Path, ncols: tuple[int, ...]) -> list[_Row]:
@@ -202,7 +222,7 @@ def _numeric_rows(path: Path, ncols: tuple[int, ...]) -> list[_Row]:
             raise ResultFileError(f"{path}:{n}: {len(values)} columns, expected {want}")
         if not np.all(np.isfinite(values)):
             raise ResultFileError(f"{path}:{n}: non-finite value in {text.strip()[:60]!r}")
-        rows.append(_Row(n, values))
+        rows.append(_Row(n, values, _printed_precision(fields[0])))
     if not rows:
         raise ResultFileError(f"{path}: no data rows")
     return rows
@@ -239,10 +259,13 @@ def _require_complete(path: Path, groups: Mapping, first_line: Mapping, label,
 
 
 def _read_radiation(path: Path, column: PeriodColumn):
-    """``.1``: first-column values, Abar and Bbar, each (n, 6 radiating J, 6 influenced I)."""
+    """``.1``: first-column values, Abar and Bbar, each (n, 6 radiating J, 6 influenced I),
+    the first-column precision (n,) and the line of each value (n, 6, 6; 0: no row)."""
     blocks: dict[float, dict[tuple[int, int], tuple[float, float]]] = {}
     first: dict[float, int] = {}
+    precision: dict[float, float] = {}
     for row in _numeric_rows(path, (4, 5)):
+        precision.setdefault(row.values[0], row.precision)
         x, i, j = row.values[0], _mode(row.values[1], path, row.line), \
             _mode(row.values[2], path, row.line)
         if len(row.values) == 4 and x > 0.0:
@@ -254,16 +277,18 @@ def _read_radiation(path: Path, column: PeriodColumn):
             raise ResultFileError(f"{path}:{row.line}: (I,J) = ({i},{j}) repeated at "
                                   f"{_frequency_label(x, column)}")
         b = row.values[4] if len(row.values) == 5 and x > 0.0 else 0.0
-        block[(i, j)] = (row.values[3], b)
+        block[(i, j)] = (row.values[3], b, row.line)
     _require_complete(path, blocks, first, lambda x: _frequency_label(x, column), "(I,J)")
     _require_distinct_omegas(path, list(blocks), column)
     xs = np.array(list(blocks))
     abar = np.zeros((xs.size, NDOF, NDOF))
     bbar = np.zeros_like(abar)
+    lines = np.zeros((xs.size, NDOF, NDOF), int)
     for k, block in enumerate(blocks.values()):
-        for (i, j), (a, b) in block.items():
+        for (i, j), (a, b, line) in block.items():
             abar[k, j - 1, i - 1], bbar[k, j - 1, i - 1] = a, b
-    return xs, abar, bbar
+            lines[k, j - 1, i - 1] = line
+    return xs, abar, bbar, np.array([precision[x] for x in blocks]), lines
 
 
 def _require_distinct_omegas(path: Path, xs: list[float], column: PeriodColumn) -> None:
@@ -275,12 +300,14 @@ def _require_distinct_omegas(path: Path, xs: list[float], column: PeriodColumn) 
 
 
 def _read_excitation(path: Path, column: PeriodColumn):
-    """``.3``-style file: first-column values, headings [deg] and WAMIT's complex Xbar
-    (n, m, 6), from the Re and Im columns."""
+    """``.3``-style file: first-column values, headings [deg], WAMIT's complex Xbar
+    (n, m, 6) from the Re and Im columns, and the first-column precision (n,)."""
     table: dict[float, dict[float, dict[int, complex]]] = {}
     first: dict[float, int] = {}
     first_pair: dict[tuple[float, float], int] = {}
+    precision: dict[float, float] = {}
     for row in _numeric_rows(path, (7,)):
+        precision.setdefault(row.values[0], row.precision)
         x, beta = row.values[0], row.values[1]
         i = _mode(row.values[2], path, row.line)
         modes = table.setdefault(x, {}).setdefault(beta, {})
@@ -304,7 +331,7 @@ def _read_excitation(path: Path, column: PeriodColumn):
         for m, beta in enumerate(betas):
             for i, value in by_beta[beta].items():
                 xbar[k, m, i - 1] = value
-    return xs, betas, xbar
+    return xs, betas, xbar, np.array([precision[x] for x in table])
 
 
 def _read_hydrostatics(path: Path) -> np.ndarray:
@@ -387,10 +414,23 @@ def _run_info(files: Mapping[str, Path]) -> _RunInfo:
     return info
 
 
+def _require_positive(name: str, value: float, unit: str, allow_inf: bool = False) -> None:
+    """A setting must be a positive number (``inf`` only where allowed: deep water)."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise CaseError(f"{name} = {value!r}: must be a positive number [{unit}]") from None
+    if not number > 0.0 or (np.isinf(number) and not allow_inf):
+        allowed = "a positive number or inf (deep water)" if allow_inf else \
+            "a positive finite number"
+        raise CaseError(f"{name} = {number!r}: must be {allowed} [{unit}]")
+
+
 def _pick(name: str, given: float | None, found: tuple[float, Path] | None,
           default: float, unit: str, warn_default: bool = False) -> float:
     """The argument, else the value found in the run's files, else the default."""
     if given is not None:
+        _require_positive(name, given, unit, allow_inf=name == "water depth")
         if found is not None and not np.isclose(given, found[0], rtol=1e-6):
             LOG.warning("%s = %g %s given, but %s says %g", name, given, unit, found[1],
                         found[0])
@@ -444,7 +484,8 @@ def _companion(prefix: Path, kind: str) -> Path | None:
 
 
 def _files_of_prefix(prefix: Path) -> dict[str, Path]:
-    """``<prefix>.1`` and ``.3`` (required), ``.3fk``, ``.3sc``, ``.hst`` and inputs."""
+    """``<prefix>.1`` and ``.3`` (one of them required), ``.3fk``, ``.3sc``, ``.hst`` and
+    the run's input files."""
     text = str(prefix)
     for kind in DATA_KINDS:
         if text.lower().endswith("." + kind) and prefix.is_file():
@@ -455,8 +496,9 @@ def _files_of_prefix(prefix: Path) -> dict[str, Path]:
         path = Path(f"{prefix}.{kind}")
         if path.is_file():
             files[kind] = path
-        elif kind in ("1", "3"):
-            raise ResultFileError(f"WAMIT file {str(path)!r} not found")
+    if "1" not in files and "3" not in files:
+        raise ResultFileError(f"WAMIT file {str(prefix) + '.1'!r} not found, nor "
+                              f"{prefix.name}.3 (one of them is needed)")
     for kind in INPUT_KINDS:
         path = _companion(prefix, kind)
         if path is not None:
@@ -502,7 +544,7 @@ def _positions(grid: np.ndarray, values: np.ndarray) -> np.ndarray:
 def _fill_radiation(ds: xr.Dataset, table, column: PeriodColumn, rho: float,
                     ulen: float) -> None:
     """Added mass and damping from a parsed ``.1`` table into ``ds`` (dimensional)."""
-    xs, abar, bbar = table
+    xs, abar, bbar = table[:3]
     omega = np.array([_omega_of(x, column) for x in xs])
     scale = _radiation_scale(rho, ulen)
     finite = np.where(np.isfinite(omega) & (omega > 0.0), omega, 0.0)
@@ -514,7 +556,7 @@ def _fill_radiation(ds: xr.Dataset, table, column: PeriodColumn, rho: float,
 def _fill_excitation(ds: xr.Dataset, name: str, table, column: PeriodColumn, rho: float,
                      g: float, ulen: float) -> None:
     """An excitation variable from a parsed ``.3``-style table (conjugated, dimensional)."""
-    xs, betas, xbar = table
+    xs, betas, xbar = table[:3]
     omega = np.array([_omega_of(x, column) for x in xs])
     grid = ds.wave_direction.values
     m = _positions(grid, np.deg2rad(betas))
@@ -522,6 +564,93 @@ def _fill_excitation(ds: xr.Dataset, name: str, table, column: PeriodColumn, rho
     values[np.ix_(_positions(ds.omega.values, omega), m)] = \
         np.conj(xbar) * _excitation_scale(rho, g, ulen)
     ds[name] = (("omega", "wave_direction", "influenced_dof"), values)
+
+
+def _same_frequency(x: float, tol: float, grid: np.ndarray, grid_tol: np.ndarray
+                    ) -> np.ndarray:
+    """Indices of ``grid`` values that ``x`` equals within the printed precisions (the
+    half units ``tol`` and ``grid_tol`` of the last digits): the marks (``x <= 0``) only
+    equal the same mark."""
+    if x <= 0.0:
+        return np.flatnonzero(grid == x) if x == 0.0 else np.flatnonzero(grid < 0.0)
+    slack = (tol + grid_tol) * (1.0 + 1e-9) + 4.0 * np.finfo(float).eps * abs(x)
+    return np.flatnonzero((grid > 0.0) & (np.abs(grid - x) <= slack))
+
+
+def _common_grid(tables: Mapping[str, tuple], files: Mapping[str, Path],
+                 column: PeriodColumn) -> dict[str, np.ndarray]:
+    """Each file's first-column values mapped onto one grid.
+
+    Two files give the same frequency when their values agree within the precision both
+    print them with (WAMIT 7.2 writes the period with 6 significant digits in ``.3fk`` and
+    ``.3sc``, ``0.314159E+03``, and 7 in ``.1`` and ``.3``, ``3.141593E+02``); the most
+    precise file gives the value. A value matching several of another file's is an error.
+    """
+    order = sorted(tables, key=lambda k: (float(np.median(tables[k][3] / np.maximum(
+        np.abs(tables[k][0]), 1e-300))), DATA_KINDS.index(k)))
+    grid, grid_tol = np.empty(0), np.empty(0)
+    mapped: dict[str, np.ndarray] = {}
+    for kind in order:
+        xs, tols = tables[kind][0], tables[kind][3]
+        out = np.empty_like(xs)
+        new_x, new_tol = [], []
+        for n, (x, tol) in enumerate(zip(xs, tols, strict=True)):
+            hits = _same_frequency(x, tol, grid, grid_tol)
+            if hits.size > 1:
+                raise ResultFileError(
+                    f"{files[kind]}: {_frequency_label(x, column)} equals "
+                    f"{hits.size} frequencies of the other files within its printed "
+                    f"precision ({', '.join(f'{v:.7g}' for v in grid[hits[:3]])})")
+            out[n] = grid[hits[0]] if hits.size else x
+            if not hits.size:
+                new_x.append(x)
+                new_tol.append(tol)
+        if np.unique(out).size != out.size:
+            raise ResultFileError(f"{files[kind]}: two of its frequencies equal the same "
+                                  "frequency of another file within the printed precision")
+        mapped[kind] = out
+        grid = np.concatenate([grid, new_x])
+        grid_tol = np.concatenate([grid_tol, new_tol])
+    return {kind: mapped[kind] for kind in tables}
+
+
+def _warn_negative_damping(ds: xr.Dataset, path: Path, table, column: PeriodColumn
+                           ) -> None:
+    """Log the significant modes whose diagonal damping is negative (a body radiating
+    negative energy: a numerical failure of the run, often at its highest frequencies),
+    naming the rows and what the retardation tail does with them; read as given. A
+    warning beyond :data:`DAMPING_WARN` of the mode's largest damping, else info."""
+    xs, lines = table[0], table[4]
+    omega = np.array([_omega_of(x, column) for x in xs])
+    dims = ("omega", "radiating_dof", "influenced_dof")
+    b = ds["radiation_damping"].transpose(*dims).values
+    a = ds["added_mass"].transpose(*dims).values
+    w = ds.omega.values
+    scales = mode_scales(a, w, float(ds.attrs["rho"]))
+    sig = significant_modes(b, w, scales)
+    k = _positions(w, omega)
+    finite = np.isfinite(omega) & (omega > 0)
+    for i in np.flatnonzero(sig):
+        bi = b[k, i, i]
+        peak = float(np.max(np.abs(bi[finite]), initial=0.0))
+        rows = np.flatnonzero(finite & (bi < -DAMPING_NOISE * peak))
+        if rows.size == 0:
+            continue
+        worst = rows[np.argmin(bi[rows])]
+        at = [lines[r, i, i] for r in rows]
+        shown = ", ".join(map(str, at[:4])) + (f" ... {at[-1]}" if len(at) > 4 else "")
+        last = int(np.argmax(np.where(finite, omega, -1.0)))
+        tail = ("the retardation tail above omega_max is left out for it (B taken 0 there, "
+                "not continued negative)" if last in rows else
+                "the retardation tail continues from its positive value at omega_max")
+        unit = "kg m^2/s" if i >= 3 else "kg/s"
+        log = LOG.warning if bi[worst] < -DAMPING_WARN * peak else LOG.info
+        log("%s: negative %s damping B(%d,%d) at %d frequencies, omega %.4g to %.4g "
+                    "rad/s (lines %s), down to %.4g %s (%.2g %% of its largest): read as "
+                    "given; "
+                    "K(t) integrates these rows, and %s", path.name, DOFS[i], i + 1, i + 1,
+                    rows.size, omega[rows].min(), omega[rows].max(), shown, bi[worst], unit,
+                    100 * bi[worst] / peak, tail)
 
 
 def _warn_frequency_sets(files: Mapping[str, Path], sets: dict[str, set[float]]) -> None:
@@ -571,6 +700,8 @@ def _build(files: Mapping[str, Path], column: PeriodColumn, rho: float, g: float
     tables = {k: _read_excitation(files[k], column) for k in EXCITATION if k in files}
     if "1" in files:
         tables["1"] = _read_radiation(files["1"], column)
+    common = _common_grid(tables, files, column)
+    tables = {k: (common[k], *t[1:]) for k, t in tables.items()}
     omega_sets = {k: {_omega_of(x, column) for x in t[0]} for k, t in tables.items()}
     _warn_frequency_sets(files, omega_sets)
     omega = np.array(sorted(set().union(*omega_sets.values())))
@@ -581,10 +712,16 @@ def _build(files: Mapping[str, Path], column: PeriodColumn, rho: float, g: float
     for kind, table in tables.items():
         if kind == "1":
             _fill_radiation(ds, table, column, rho, ulen)
+            _warn_negative_damping(ds, files["1"], table, column)
         else:
             _fill_excitation(ds, EXCITATION[kind], table, column, rho, g, ulen)
     if "3" not in tables:
-        LOG.info("no WAMIT .3 file: excitation_force left NaN")
+        LOG.warning("no WAMIT .3 file: a radiation-only database (excitation_force, "
+                    "Froude_Krylov_force and diffraction_force missing; added mass, damping "
+                    "and the time-domain radiation are complete)" if "1" in tables else
+                    "no WAMIT .3 file: excitation_force left NaN")
+    if "1" not in tables:
+        LOG.warning("no WAMIT .1 file: added mass and radiation damping left NaN")
     if "hst" in files:
         ds["hydrostatic_stiffness"].values[:] = \
             _read_hydrostatics(files["hst"]) * _hydrostatic_scale(rho, g, ulen)

@@ -78,7 +78,8 @@ class VesselCase:
     ``waves``: the regular components (None: calm water); ``radiation``: one of
     :data:`RADIATION_METHODS` (the state-space fit is the default; ``convolution`` the
     reference, with the kernel truncated at ``kernel_t_max_s``); ``drift``: ``mean``
-    (mean wave drift of each component from the database, if it has one) or ``none``;
+    (mean wave drift of each component from the database, if it has one), ``newman``
+    (Newman's slowly varying drift from the same coefficients) or ``none``;
     ``mooring``: catenary lines (6-DOF fairlead loads of the quasi-static line engine) or
     None; ``trim``: their vertical load and roll and pitch moments at rest are balanced
     by ballast (constant), so the body floats at rest where the database was computed;
@@ -86,8 +87,9 @@ class VesselCase:
     roll and pitch about rest); ``steady_load``: (Fx, Fy) earth [N] and Mz [N m];
     ``hull_loads``: a large-drift current model on the relative velocity (low-frequency
     surge, sway and yaw; see docs/wave-time-domain.md for what each term covers) or None;
-    ``wind_model`` with its speed and direction; ``length_m`` the length scale (hull
-    length or body size) of nondimensional output.
+    ``wind_model`` with its speed and direction, and ``gusts`` (a
+    :class:`moorsim.physics.wind.Gusts`, None: steady) added to the speed; ``length_m``
+    the length scale (hull length or body size) of nondimensional output.
     """
 
     name: str
@@ -106,6 +108,7 @@ class VesselCase:
     wind_model: object | None = None
     wind_speed_mps: float = 0.0
     wind_direction_rad: float = 0.0
+    gusts: object | None = None
     length_m: float = 1.0
     wave_point_m: tuple[float, float] | None = None
     simulation: SimulationSettings = field(default_factory=SimulationSettings)

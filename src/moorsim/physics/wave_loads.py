@@ -59,3 +59,48 @@ def excitation(t: float, x: float, y: float, psi: float, omega, amp, k, beta, ph
         for d in range(6):
             out[d] += v[d]
     return out * ramp
+
+
+@numba.njit(cache=True)
+def drift(t: float, x: float, y: float, psi: float, omega, amp, k, beta, phase, table,
+          heading, axisymmetric: bool, ramp: float, newman: bool) -> np.ndarray:
+    """The wave drift force (6,) [N, N m] in body axes from the mean drift coefficients
+    ``table`` (n, n_heading, 6) [N/m^2, N m/m^2] of each component at the tabulated
+    headings: the mean ``sum_j a_j^2 T_j`` or, with ``newman``, Newman's slowly varying
+    drift ``sign(T) |sum_j a_j sqrt|T_j| exp(i (phi_j + k_j . x - omega_j t))|^2`` per DOF
+    (the difference-frequency terms of the full QTF with ``T_ij`` replaced by
+    ``sqrt(T_i T_j)``; its mean is the mean drift), times the ramp squared."""
+    out = np.zeros(6)
+    re = np.zeros(6)
+    im = np.zeros(6)
+    mean = np.zeros(6)
+    v = np.zeros(6)
+    for j in range(omega.size):
+        rel = beta[j] - psi
+        if axisymmetric or heading.size == 1:
+            for d in range(6):
+                v[d] = table[j, 0, d]
+            if axisymmetric:
+                turn = rel - heading[0]
+                c, s = math.cos(turn), math.sin(turn)
+                v[0], v[1] = c * v[0] - s * v[1], s * v[0] + c * v[1]
+                v[3], v[4] = c * v[3] - s * v[4], s * v[3] + c * v[4]
+        else:
+            i0, i1, w = _bracket(heading, rel)
+            for d in range(6):
+                v[d] = (1.0 - w) * table[j, i0, d] + w * table[j, i1, d]
+        a2 = amp[j] * amp[j]
+        ph = phase[j] + k[j] * (x * math.cos(beta[j]) + y * math.sin(beta[j])) - omega[j] * t
+        for d in range(6):
+            mean[d] += a2 * v[d]
+            if newman:
+                r = amp[j] * math.sqrt(abs(v[d]))
+                re[d] += r * math.cos(ph)
+                im[d] += r * math.sin(ph)
+    for d in range(6):
+        if newman:
+            sign = 1.0 if mean[d] >= 0.0 else -1.0
+            out[d] = sign * (re[d] * re[d] + im[d] * im[d])
+        else:
+            out[d] = mean[d]
+    return out * ramp * ramp

@@ -55,8 +55,8 @@ def plot_hydro(ds: xr.Dataset, out: Path) -> list[Path]:
     plt = _pyplot()
     paths = []
     for name in ("added_mass", "radiation_damping", "excitation_force", "retardation"):
-        if name not in ds:
-            continue
+        if name not in ds or 0 in ds[name].shape:
+            continue  # e.g. no excitation in a radiation-only database (no headings)
         fig, axes = plt.subplots(2, 3, figsize=(10, 5.5))
         for k, (ax, dof) in enumerate(zip(axes.ravel(), ds.influenced_dof.values,
                                           strict=True)):

@@ -25,10 +25,10 @@ import numpy as np
 
 from ..conventions import POSITIONS6, VELOCITIES6
 from ..errors import CaseError
-from ..hydro.transfer import excitation_table, kernel, radiation_state_space
+from ..hydro.transfer import drift_table, excitation_table, kernel, radiation_state_space
 from ..lines.statics6 import mooring_load6
 from ..model.floating import VesselCase
-from ..physics.wave_loads import excitation
+from ..physics.wave_loads import drift, excitation
 from .base import BaseSystem, Guess, Output
 
 
@@ -66,7 +66,7 @@ class VesselSystem(BaseSystem):
     def _waves(self, case: VesselCase) -> None:
         """Per-component excitation over the heading grid, computed once."""
         w = case.waves
-        self._xc = None
+        self._xc = self._dc = None
         if w is None or w.size == 0:
             return
         table = excitation_table(case.body.database, case.body.axisymmetric)
@@ -84,6 +84,16 @@ class VesselSystem(BaseSystem):
                             "narrow waves.omega_range_radps")
         self._table = table
         self._xc = table.at_frequencies(w.omega)  # (n, n_heading, 6)
+        self._dc = None
+        if case.drift != "none":
+            dt = drift_table(case.body.database, case.body.axisymmetric)
+            if dt is None and case.drift == "newman":
+                raise CaseError(f"case {case.name!r}: waves.drift newman needs the mean "
+                                "drift coefficients in the database (drift_force: a hydro "
+                                "case with body inertia, or WAMIT .8/.9 files)")
+            if dt is not None:
+                self._dheading = dt.heading
+                self._dc = np.ascontiguousarray(dt.at_frequencies(w.omega))
 
     # -- loads --------------------------------------------------------------------------
     def wave_force(self, t: float, x: float, y: float, psi: float) -> np.ndarray:
@@ -97,6 +107,17 @@ class VesselSystem(BaseSystem):
         return excitation(float(t), float(x), float(y), float(psi), w.omega, w.amplitude,
                           w.wavenumber, w.direction, w.phase, self._xc,
                           self._table.heading, self.case.body.axisymmetric, ramp)
+
+    def drift_force(self, t: float, x: float, y: float, psi: float) -> np.ndarray:
+        """Wave drift (6,) [N, N m] in body axes: the mean drift of every component, or
+        Newman's slowly varying drift (``case.drift``); zero without a drift table."""
+        w = self.case.waves
+        if self._xc is None or self._dc is None:
+            return np.zeros(6)
+        ramp = 1.0 if t >= w.ramp_s else float(w.ramp(t))
+        return drift(float(t), float(x), float(y), float(psi), w.omega, w.amplitude,
+                     w.wavenumber, w.direction, w.phase, self._dc, self._dheading,
+                     self.case.body.axisymmetric, ramp, self.case.drift == "newman")
 
     def _horizontal(self, pos: np.ndarray, pv) -> np.ndarray:
         """Mooring lines (6-DOF fairlead loads, earth axes, turned into body axes by the
@@ -114,14 +135,19 @@ class VesselSystem(BaseSystem):
         out[3], out[4] = c * f[3] + s * f[4], -s * f[3] + c * f[4]
         return out
 
-    def _current_wind(self, nu: np.ndarray, psi: float, pv) -> np.ndarray:
+    def _current_wind(self, t: float, nu: np.ndarray, psi: float, pv) -> np.ndarray:
+        """Current (on the relative velocity) and wind (mean, plus the gusts in a run in
+        waves) loads on surge, sway and yaw [N, N m]."""
         out = np.zeros(6)
         model = self.case.hull_loads
         if model is not None:
             out[[0, 1, 5]] += np.asarray(model.loads(-nu[0], -nu[1], nu[5]), float)
-        if self.case.wind_model is not None and pv["wind_speed"] != 0.0:
+        speed = pv["wind_speed"]
+        if self.case.gusts is not None and pv["wave_scale"] != 0.0:
+            speed = speed + self.case.gusts.at(t)
+        if self.case.wind_model is not None and speed != 0.0:
             out[[0, 1, 5]] += np.asarray(self.case.wind_model.loads(
-                pv["wind_speed"], pv["wind_direction"], psi), float)
+                speed, pv["wind_direction"], psi), float)
         return out
 
     def forces(self, t: float, y: np.ndarray, pv, mu: np.ndarray) -> np.ndarray:
@@ -132,10 +158,20 @@ class VesselSystem(BaseSystem):
         m = self.case.body.mass_kg
         f[0] += m * nu[1] * nu[5]
         f[1] -= m * nu[0] * nu[5]
-        f += self._horizontal(pos, pv) + self._current_wind(nu, pos[5], pv)
+        f += self._horizontal(pos, pv) + self._current_wind(t, nu, pos[5], pv)
         if pv["wave_scale"] != 0.0:
             f += pv["wave_scale"] * self.wave_force(t, pos[0], pos[1], pos[5])
+        if self._xc is not None and self._dc is not None:  # also in calm-water residuals:
+            f += self._mean_drift(pos) if pv["wave_scale"] == 0.0 else self.drift_force(
+                t, pos[0], pos[1], pos[5])  # the mean drift sets the mean position
         return f
+
+    def _mean_drift(self, pos: np.ndarray) -> np.ndarray:
+        """The mean drift at the heading of ``pos`` (the equilibrium's steady load)."""
+        w = self.case.waves
+        return drift(0.0, float(pos[0]), float(pos[1]), float(pos[5]), w.omega, w.amplitude,
+                     w.wavenumber, w.direction, w.phase, self._dc, self._dheading,
+                     self.case.body.axisymmetric, 1.0, False)
 
     # -- the one signature --------------------------------------------------------------
     def rhs(self, t, y, p=None, mu=None):
@@ -209,8 +245,8 @@ class VesselSystem(BaseSystem):
         return self.case.method
 
     def forced(self) -> bool:
-        """True in waves: a simulation's verdict is then its statistics."""
-        return self._xc is not None
+        """True in waves or gusts: a simulation's verdict is then its statistics."""
+        return self._xc is not None or self.case.gusts is not None
 
     def equilibrium_guesses(self, p=None) -> list[Guess]:
         """The rest position at the origin."""

@@ -1,0 +1,466 @@
+"""Bad input through the command line: every malformed case, option or file is refused
+with one line naming what is wrong, exit code 2, no traceback and no hang (issue 14).
+
+Most tests call the console entry point :func:`moorsim.cli.main` in this process (fast:
+no interpreter start per input); the YAML bombs run in a subprocess with a timeout, so a
+regression shows as a failed test, not a hung suite. A property-based test (hypothesis)
+mutates every bundled case (missing, misspelt, wrong type, negative, zero, huge, NaN, inf,
+extra and duplicate keys, binary and non-UTF-8 files) through every command that takes a
+case.
+"""
+
+from __future__ import annotations
+
+import io
+import os
+import subprocess
+import sys
+import time
+from contextlib import redirect_stderr, redirect_stdout
+from pathlib import Path
+
+import pytest
+import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from moorsim import cli
+from moorsim.io import casefile, registry
+
+CASES = sorted(casefile.bundled_cases())
+TIME_LIMIT_S = 20.0  # one refused input, generous for a loaded 2-core CI machine
+
+
+def main(*args: str) -> tuple[int, str, str, float]:
+    """Run ``moorsim ARGS`` in this process: exit code, stdout, stderr, seconds."""
+    out, err = io.StringIO(), io.StringIO()
+    argv, sys.argv = sys.argv, ["moorsim", *args]
+    start = time.perf_counter()
+    code = 0
+    try:
+        with redirect_stdout(out), redirect_stderr(err):
+            cli.main()
+    except SystemExit as stop:
+        code = stop.code if isinstance(stop.code, int) else int(stop.code is not None)
+    finally:
+        sys.argv = argv
+    return code, out.getvalue(), err.getvalue(), time.perf_counter() - start
+
+
+def refused(*args: str, fragment: str = "") -> str:
+    """Assert ``moorsim ARGS`` is refused cleanly; returns the error line."""
+    code, _, err, seconds = main(*args)
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert code == 2, (args, code, err[-2000:])
+    assert "Traceback" not in err
+    errors = [line for line in lines if line.startswith("error:")]
+    assert len(errors) == 1 and len(lines) <= 3, err[-2000:]
+    assert len(errors[0]) < 1000, errors[0][:300]
+    assert seconds < TIME_LIMIT_S, (args, seconds)
+    assert fragment in errors[0], errors[0]
+    return errors[0]
+
+
+def case_file(tmp_path: Path, name: str, text: str | bytes) -> str:
+    path = tmp_path / name
+    if isinstance(text, bytes):
+        path.write_bytes(text)
+    else:
+        path.write_text(text)
+    return str(path)
+
+
+def bundled(name: str) -> str:
+    return casefile.case_text(name)
+
+
+# ------------------------------------------------------------------ duplicate keys
+
+
+def test_duplicate_key_names_the_key_and_both_lines(tmp_path):
+    text = bundled("bernitsas1986-spm1")
+    lines = text.splitlines()
+    q = next(i for i, line in enumerate(lines) if line.strip().startswith("q:"))
+    lines.insert(q + 1, "  q: 2.5")
+    path = case_file(tmp_path, "dup.yaml", "\n".join(lines) + "\n")
+    line = refused("equilibria", path, fragment="duplicate key 'q'")
+    assert f"lines {q + 1} and {q + 2}" in line
+
+
+def test_a_second_name_is_refused(tmp_path):
+    path = case_file(tmp_path, "dup.yaml", bundled("spread3-chain-200m") + "name: other\n")
+    refused("statics", path, fragment="duplicate key 'name'")
+
+
+# ------------------------------------------------------------------ NaN, inf, bounds
+
+
+def _with(tmp_path, case: str, mutate) -> str:
+    raw = casefile.read_raw(case)
+    mutate(raw)
+    return case_file(tmp_path, "case.yaml", yaml.safe_dump(raw, sort_keys=False))
+
+
+def _set(path: tuple, value):
+    def mutate(raw):
+        node = raw
+        for key in path[:-1]:
+            node = node[key]
+        node[path[-1]] = value
+    return mutate
+
+
+NAN, INF = float("nan"), float("inf")
+SPM_HULL = ("vessel", "manoeuvring", "hull")
+
+
+@pytest.mark.parametrize(("case", "path", "value", "fragment"), [
+    ("bernitsas1986-spm1", ("current", "direction_deg"), NAN, "current.direction_deg"),
+    ("bernitsas1986-spm1", (*SPM_HULL, "N", "vvr"), NAN, "hull.N.vvr"),
+    ("bernitsas1986-spm1", (*SPM_HULL, "Y", "rrr"), -INF, "hull.Y.rrr"),
+    ("bernitsas1986-spm1", ("vessel", "manoeuvring", "added_mass", "Y_vdot"), -INF,
+     "added_mass.Y_vdot"),
+    ("bernitsas1986-spm1", ("vessel", "manoeuvring", "reference_speed_kn"), INF,
+     "reference_speed_kn"),
+    ("example-tanker-wind-drift", ("drift", "force_N"), INF, "drift.force_N"),
+    ("example-tanker-wind-drift", ("wind", "coefficients", "cx"), [NAN] * 18,
+     "wind.coefficients.cx.0"),
+    ("bernitsas1986-spm1", ("current", "speed_kn"), 1e308, "less than or equal to 20"),
+    ("garzarios1997-fpso", ("current", "speed_kn"), INF, "current.speed_kn"),
+    ("garzarios1997-fpso", ("current_model", "wetted_area_m2"), INF, "wetted_area_m2"),
+    ("spread3-chain-200m", ("loads", "direction_deg"), -INF, "loads.direction_deg"),
+])
+def test_non_finite_and_huge_values_are_refused_at_the_schema(tmp_path, case, path, value,
+                                                              fragment):
+    command = "equilibria" if registry.case_kind(case) == "spm" else "lines"
+    refused(command, _with(tmp_path, case, _set(path, value)), fragment=fragment)
+
+
+@pytest.mark.parametrize(("command", "case", "override", "fragment"), [
+    ("equilibria", "bernitsas1986-spm1", "current.direction_deg=nan", "finite"),
+    ("equilibria", "bernitsas1986-spm1", "vessel.manoeuvring.hull.Y.v=nan", "finite"),
+    ("equilibria", "bernitsas1986-spm1", "hawser.working_length_m=1e308", "working_length_m"),
+    ("equilibria", "bernitsas1986-spm1", "vessel.manoeuvring.mass=1e308", "manoeuvring.mass"),
+    ("stability", "bernitsas1986-spm1", "vessel.length_m=1e308", "less than or equal to 1000"),
+    ("statics", "spread3-chain-200m", "line_types.chain120.diameter_m=1e308", "diameter_m"),
+    ("stability", "garzarios1997-fpso", "current.speed_kn=1e308", "current.speed_kn"),
+    ("stability", "garzarios1997-fpso", "current.speed_kn=.inf", "current.speed_kn"),
+])
+def test_overrides_out_of_bounds_are_one_line(command, case, override, fragment):
+    refused(command, case, "--set", override, fragment=fragment)
+
+
+def test_fields_table_states_the_bounds():
+    code, out, _, _ = main("cases", "--fields")
+    assert code == 0
+    row = next(line for line in out.splitlines() if "current.speed_kn" in line)
+    assert "<= 20" in row and "finite" in row
+    code, out, _, _ = main("cases", "--fields", "--kind", "hydro")
+    row = next(line for line in out.splitlines() if "water_depth_m" in line)
+    assert "or inf" in row  # deep water: the one documented infinity
+
+
+def test_documented_infinity_is_accepted():
+    from moorsim.io.hydro_case import load_spec
+
+    assert load_spec("hydro-barge", ["water_depth_m=.inf"]).water_depth_m == INF
+    with pytest.raises(Exception, match="finite depth must be <= 11000"):
+        load_spec("hydro-barge", ["water_depth_m=1e6"])
+
+
+# ------------------------------------------------------------------ files that are not text
+
+
+@pytest.mark.parametrize("kind", ["random", "utf16", "latin1", "nul"])
+def test_binary_and_non_utf8_files_are_refused(tmp_path, kind):
+    text = bundled("spread3-chain-200m")
+    data = {"random": bytes(range(256)) * 4, "utf16": text.encode("utf-16"),
+            "latin1": (text + "description: quai \xe9troit\n").encode("latin-1"),
+            "nul": text.encode() + b"\x00\x00"}[kind]
+    path = case_file(tmp_path, "case.yaml", data)
+    refused("equilibria", path, fragment="case file")
+    refused("lines", path)
+
+
+def test_a_moordyn_file_not_in_utf8_is_refused(tmp_path):
+    head = b"--- MoorDyn input file ---\n---------------------- LINE TYPES ----------\n"
+    path = case_file(tmp_path, "moor.dat", head + "Name \xe9\n".encode("latin-1"))
+    refused("lines", path, fragment="MoorDyn file")
+
+
+def test_a_netcdf_given_where_a_case_is_expected(tmp_path):
+    import xarray as xr
+
+    path = tmp_path / "result.nc"
+    xr.Dataset({"x": ("t", [1.0])}).to_netcdf(path)
+    refused("stability", str(path), fragment="not UTF-8 text")
+
+
+# ------------------------------------------------------------------ nesting and bombs
+
+
+@pytest.mark.parametrize("shape", ["list", "mapping"])
+def test_deep_nesting_is_one_line(tmp_path, shape):
+    deep = "[" * 3000 + "]" * 3000 if shape == "list" else "{a: " * 3000 + "1" + "}" * 3000
+    path = case_file(tmp_path, "deep.yaml", f"name: deep\nvalue: {deep}\n")
+    refused("equilibria", path, fragment="nested deeper than")
+
+
+def _bomb(levels: int = 9, width: int = 9) -> list[str]:
+    lines = [f"b0: &b0 [{', '.join(['lol'] * width)}]"]
+    for k in range(1, levels + 1):
+        lines.append(f"b{k}: &b{k} [{', '.join([f'*b{k - 1}'] * width)}]")
+    return lines
+
+
+def _run_limited(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "moorsim", *args], capture_output=True,
+                          text=True, timeout=120)
+
+
+@pytest.mark.parametrize(("case", "where"), [
+    ("bernitsas1986-spm1", "description"), ("spread3-chain-200m", "anchor")])
+def test_alias_bomb_is_refused_fast(tmp_path, case, where):
+    text = bundled(case)
+    bomb = "\n".join(_bomb())
+    if where == "description":
+        text = text.replace("description:", "description: *b9\nold_description:", 1)
+    else:
+        text = text.replace("anchor_m: [800.0, 0.0, -200.0]", "anchor_m: *b9", 1)
+    path = case_file(tmp_path, "bomb.yaml", bomb + "\n" + text)
+    start = time.perf_counter()
+    res = _run_limited("equilibria" if where == "description" else "lines", path)
+    assert time.perf_counter() - start < 60
+    assert res.returncode == 2 and "Traceback" not in res.stderr
+    assert "alias bomb" in res.stderr and len(res.stderr.splitlines()) <= 2
+
+
+def test_a_large_but_harmless_alias_is_read(tmp_path):
+    text = "\n".join(_bomb(levels=2, width=3)) + "\n" + bundled("bernitsas1986-spm1")
+    assert casefile.read_raw(case_file(tmp_path, "ok.yaml", text))["b2"][0][0] == ["lol"] * 3
+
+
+def test_a_long_value_is_shown_as_an_excerpt(tmp_path):
+    raw = casefile.read_raw("bernitsas1986-spm1")
+    raw["vessel"]["length_m"] = "x" * 100_000
+    path = case_file(tmp_path, "long.yaml", yaml.safe_dump(raw))
+    line = refused("equilibria", path, fragment="vessel.length_m")
+    assert len(line) < 400
+
+
+def test_an_oversized_file_is_refused(tmp_path):
+    path = case_file(tmp_path, "big.yaml", "name: big\n" + "#" * 2_000_000 + "\n")
+    refused("equilibria", path, fragment="bytes")
+
+
+# ------------------------------------------------------------------ the command line
+
+
+@pytest.mark.parametrize("args", [
+    ("equilibria", "bernitsas1986-spm1", "--bogus"), ("stability",), ("nosuchcommand",),
+    ("simulate", "bernitsas1986-spm1", "--t-end", "abc")])
+def test_usage_errors_are_one_line(args):
+    line = refused(*args)
+    assert "--help" in line
+
+
+def test_lines_of_a_turret_case_and_of_a_spm_case():
+    code, out, err, _ = main("lines", "garzarios1997-fpso")
+    assert code == 0 and "single point mooring" not in out + err
+    refused("lines", "bernitsas1986-spm1", fragment="needs a mooring or turret case")
+
+
+def test_a_case_without_kind_is_explained(tmp_path):
+    text = "\n".join(line for line in bundled("garzarios1997-fpso").splitlines()
+                     if not line.startswith("kind:"))
+    refused("lines", case_file(tmp_path, "nokind.yaml", text),
+            fragment="a case without 'kind' is a single point mooring case")
+
+
+def test_numerical_failure_names_where(monkeypatch):
+    import numpy as np
+
+    from moorsim.analysis import equilibria
+
+    def singular(*args, **kwargs):
+        raise np.linalg.LinAlgError("Singular matrix")
+
+    monkeypatch.setattr(equilibria, "equilibria", singular)
+    line = refused("equilibria", "bernitsas1986-spm1",
+                   fragment="numerical failure in moorsim.cli.equilibria")
+    assert "LinAlgError: Singular matrix" in line and "--fields" in line
+
+
+def test_sweep_netcdf_carries_the_case_hash(tmp_path):
+    from moorsim.io.results import read_dataset
+
+    out = tmp_path / "sweep.nc"
+    code, _, err, _ = main("sweep", "bernitsas1986-spm1", "--param",
+                           "hawser.working_length_m=40:60:2", "-o", str(out))
+    assert code == 0, err
+    ds = read_dataset(out)
+    assert ds.attrs["case_hash"] == registry.load("bernitsas1986-spm1").case_hash != ""
+
+
+# ------------------------------------------------------------------ property-based
+
+
+def _fields(models) -> dict:
+    return {name: info for m in models for name, info in m.model_fields.items()}
+
+
+def _walk(node: dict, models, path: tuple = ()):
+    """(path, FieldInfo or None for a group, value) of every schema field in a raw case."""
+    yield path, None, node
+    fields = _fields(models)
+    for key, value in node.items():
+        info = fields.get(key)
+        if info is None:
+            continue
+        subs = casefile._submodels(info.annotation)
+        here = (*path, key)
+        if subs and casefile._is_mapping(info.annotation) and isinstance(value, dict):
+            for name, item in value.items():
+                if isinstance(item, dict):
+                    yield from _walk(item, subs, (*here, name))
+        elif subs and isinstance(value, dict):
+            yield here, info, value
+            yield from _walk(value, subs, here)
+        elif subs and isinstance(value, list):
+            yield here, info, value
+            for i, item in enumerate(value):
+                if isinstance(item, dict):
+                    yield from _walk(item, subs, (*here, i))
+        else:
+            yield here, info, value
+
+
+def _bounds(info) -> dict:
+    found: dict = {}
+    for item in casefile._constraints(info.annotation, info.metadata):
+        for name in ("gt", "ge", "lt", "le"):
+            value = getattr(item, name, None)
+            if isinstance(value, int | float):
+                found.setdefault(name, value)
+    return found
+
+
+def _scalar_number(info, value) -> bool:
+    kind = casefile._type_name(info.annotation)
+    return kind.startswith(("number", "integer")) and isinstance(value, int | float) \
+        and not isinstance(value, bool)
+
+
+def _node(raw, path):
+    for key in path:
+        raw = raw[key]
+    return raw
+
+
+def _mutations(raw: dict, kind: str) -> list[tuple[str, tuple, object]]:
+    """Every mutation of a raw case that makes it invalid: (what, path, new value)."""
+    schema = registry.schema_of(kind)
+    out: list[tuple[str, tuple, object]] = []
+    for path, info, value in _walk(raw, [schema]):
+        if info is None:
+            out.append(("extra", (*path, "bogus_field"), 1.0))
+            continue
+        if info.is_required():
+            out.append(("missing", path, None))
+        out.append(("misspelt", path, None))
+        out.append(("wrong type", path, {"nested": [1, 2]}))
+        if _scalar_number(info, value):
+            b = _bounds(info)
+            out.append(("text", path, "12 m"))
+            out.append(("nan", path, NAN))
+            if not any(getattr(c, "allow_inf_nan", False) for c in
+                       casefile._constraints(info.annotation, info.metadata)):
+                out += [("inf", path, INF), ("-inf", path, -INF)]
+            if "gt" in b:
+                out.append(("zero or below", path, b["gt"]))
+            if "ge" in b:
+                out.append(("negative", path, b["ge"] - max(1.0, abs(b["ge"]))))
+            if "le" in b:
+                out.append(("huge", path, b["le"] + max(1.0, abs(b["le"]))))
+        elif isinstance(value, list) and value and isinstance(value[0], int | float):
+            out.append(("nan in a list", (*path, 0), NAN))
+        elif isinstance(value, dict) and value and casefile._is_mapping(info.annotation) \
+                and all(isinstance(v, int | float) for v in value.values()):
+            out.append(("inf in a map", (*path, next(iter(value))), INF))
+    return out
+
+
+def _mutated_text(raw: dict, what: str, path: tuple, value) -> str:
+    import copy
+
+    data = copy.deepcopy(raw)
+    parent = _node(data, path[:-1])
+    key = path[-1]
+    if what == "missing":
+        del parent[key]
+    elif what == "misspelt":
+        parent[f"{key}x"] = parent.pop(key)
+    else:
+        parent[key] = value
+    return yaml.safe_dump(data, sort_keys=False)
+
+
+COMMANDS = {
+    "equilibria": [], "stability": [], "simulate": ["--t-end", "10"],
+    "lines": [], "statics": [], "export": ["-o", "{tmp}/out.dat"],
+    "continue": ["--param", "working_length:40:80"],
+    "chart": ["--param", "depth_m=400:800:2", "--param", "turret.x_L=0.3:0.4:2",
+              "--no-loci", "-o", "{tmp}/chart.nc"],
+    "sweep": ["--param", "depth_m=400:800:2", "-o", "{tmp}/sweep.nc"],
+    "hydro": ["-o", "{tmp}/db.nc"],
+}
+CASE_DATA = {name: (casefile.read_raw(name), registry.case_kind(name)) for name in CASES}
+FILE_KINDS = ("random bytes", "utf-16", "latin-1", "duplicate key")
+
+
+@st.composite
+def bad_inputs(draw):
+    """(file name, file content) of a malformed case: a mutated bundled case, or a file
+    that is not a UTF-8 case at all."""
+    name = draw(st.sampled_from(CASES))
+    raw, kind = CASE_DATA[name]
+    if draw(st.integers(0, 4)) == 0:
+        what = draw(st.sampled_from(FILE_KINDS))
+        text = yaml.safe_dump(raw, sort_keys=False)
+        if what == "random bytes":
+            data = draw(st.binary(min_size=0, max_size=400))
+            return f"{name}: {what}", b"\xff" + data
+        if what == "utf-16":
+            return f"{name}: {what}", text.encode("utf-16")
+        if what == "latin-1":
+            return f"{name}: {what}", (text + "source: \xe9t\xe9\n").encode("latin-1")
+        lines = text.splitlines()
+        top = [i for i, line in enumerate(lines) if line and not line[0].isspace()
+               and not line.startswith("-") and ":" in line and not line.endswith(":")]
+        i = draw(st.sampled_from(top))
+        return f"{name}: {what} {lines[i][:30]!r}", "\n".join([*lines, lines[i]]) + "\n"
+    what, path, value = draw(st.sampled_from(_mutations(raw, kind)))
+    return f"{name}: {what} at {'.'.join(map(str, path))}", _mutated_text(raw, what, path,
+                                                                          value)
+
+
+@settings(max_examples=int(os.environ.get("MOORSIM_FUZZ_EXAMPLES", "300")), deadline=None,
+          derandomize="MOORSIM_FUZZ_EXAMPLES" not in os.environ, database=None,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(bad=bad_inputs(), command=st.sampled_from(sorted(COMMANDS)))
+def test_every_malformed_case_is_refused_by_every_command(bad, command, tmp_path_factory):
+    label, content = bad
+    tmp = tmp_path_factory.mktemp("bad")
+    path = tmp / "case.yaml"
+    if isinstance(content, bytes):
+        path.write_bytes(content)
+    else:
+        path.write_text(content)
+    extra = [a.replace("{tmp}", str(tmp)) for a in COMMANDS[command]]
+    code, _, err, seconds = main(command, str(path), *extra)
+    lines = [line for line in err.splitlines() if line.strip()]
+    errors = [line for line in lines if line.startswith("error:")]
+    assert code == 2, (label, command, err[-1500:])
+    assert "Traceback" not in err, (label, command)
+    assert len(errors) == 1 and len(lines) <= 3, (label, command, err[-1500:])
+    assert seconds < TIME_LIMIT_S, (label, command, seconds)
