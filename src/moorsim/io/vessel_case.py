@@ -20,6 +20,7 @@ from ..hydro.pipeline import derive
 from ..model.case import InitialCondition, SimulationSettings
 from ..model.floating import FloatingBody, VesselCase
 from ..physics import waves as wv
+from .casefile import _angle, _speed
 from .vessel_schema import DOF_NAMES, VesselCaseSpec
 
 DERIVED_FORMAT = 2  # bump when derive() gives other results for the same inputs
@@ -168,7 +169,7 @@ def to_vessel(spec: VesselCaseSpec, source: str) -> VesselCase:
         lines = mooring_lines(m.depth_m, m.line_types, m.lines,
                               rho=float(db.attrs.get("rho", 1025.0)),
                               g=float(db.attrs.get("g", wv.G)))
-    wind = spec.wind
+    wind, c = spec.wind, spec.current
     gust = None
     if wind is not None and wind.spectrum != "none":
         from ..physics.wind import gusts
@@ -182,8 +183,9 @@ def to_vessel(spec: VesselCaseSpec, source: str) -> VesselCase:
                       drift=spec.waves.drift if spec.waves else "mean",
                       mooring=lines, trim=m.trim,
                       mooring_stiffness=_diag(m.stiffness),
-                      current_speed_mps=spec.current.speed_mps,
-                      current_direction_rad=math.radians(spec.current.direction_deg),
+                      current_speed_mps=_speed(c.speed_mps, c.speed_kn) if c else 0.0,
+                      current_direction_rad=_angle(c.direction_deg, c.direction_rad) if c
+                      else 0.0,
                       wind_model=wind_model(wind, wind.hull_length_m) if wind else None,
                       wind_speed_mps=wind.speed_mps if wind else 0.0,
                       wind_direction_rad=math.radians(wind.direction_deg) if wind else 0.0,

@@ -8,7 +8,7 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from .mooring_schema import LineTypeSpec, MooringLineSpec
-from .schema import NonNegative, Positive, Strict
+from .schema import CurrentSpec, NonNegative, Positive, Strict
 from .turret_schema import TurretWindSpec
 
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
@@ -132,13 +132,6 @@ class WavesSpec(Strict):
         return self
 
 
-class VesselCurrentSpec(Strict):
-    """A uniform current."""
-
-    speed_mps: NonNegative = Field(0.0, description="speed [m/s]")
-    direction_deg: Finite = Field(0.0, description="direction it flows towards [deg]")
-
-
 class VesselWindSpec(TurretWindSpec):
     """Wind: a coefficient model at the relative wind angle, a mean speed at the
     reference height and, with a spectrum, gusts."""
@@ -214,7 +207,7 @@ class VesselCaseSpec(Strict):
     hydro: HydroSourceSpec
     body: BodySpec
     waves: WavesSpec | None = Field(None, description="the sea (none: calm water)")
-    current: VesselCurrentSpec = Field(default_factory=VesselCurrentSpec)
+    current: CurrentSpec | None = Field(None, description="uniform current (optional)")
     wind: VesselWindSpec | None = Field(None, description="wind (optional)")
     mooring: VesselMooringSpec = Field(default_factory=VesselMooringSpec)
     radiation: Literal["state-space", "convolution"] = Field(

@@ -37,6 +37,15 @@ class LineLoads:
     jacobian: np.ndarray
 
 
+def _layout(ms: MooringSystem, q, turret_position):
+    """The state as floats, DOF and line counts, the kernel's mode (0 spread, 1 locked
+    turret, 2 free turret) and the turret position [m]."""
+    mode = 0 if ms.turret is None else (1 if ms.turret.locked else 2)
+    tpos = (np.zeros(2) if ms.turret is None else np.asarray(
+        ms.turret.position if turret_position is None else turret_position, float))
+    return np.asarray(q, float), ms.n_dof, ms.arrays()["L"].size, mode, tpos
+
+
 def line_totals(ms: MooringSystem, q, turret_position=None) -> tuple[np.ndarray, np.ndarray]:
     """The total horizontal load ``(Fx, Fy, Mz[, Mt])`` of :func:`line_loads` and its
     Jacobian ``d load/d q``, without the per-line results (the right-hand side's path)."""
@@ -44,11 +53,7 @@ def line_totals(ms: MooringSystem, q, turret_position=None) -> tuple[np.ndarray,
     if a["multi"].any():
         loads = line_loads(ms, q, turret_position)
         return loads.total, loads.jacobian
-    q = np.asarray(q, float)
-    n, m = ms.n_dof, a["L"].size
-    mode = 0 if ms.turret is None else (1 if ms.turret.locked else 2)
-    tpos = (np.zeros(2) if ms.turret is None else np.asarray(
-        ms.turret.position if turret_position is None else turret_position, float))
+    q, n, m, mode, tpos = _layout(ms, q, turret_position)
     total, jac = np.empty(n), np.empty((n, n))
     ps, rs, ks = np.empty((m, 3)), np.empty((m, 5)), np.empty((m, 2, 2))
     cs = np.empty(m, dtype=np.int64)
@@ -69,11 +74,7 @@ def line_loads(ms: MooringSystem, q, turret_position=None) -> LineLoads:
     Compiled (:mod:`moorsim.lines.loads_kernel`); raises like :func:`moorsim.catenary`.
     """
     a = ms.arrays()
-    q = np.asarray(q, float)
-    n, m = ms.n_dof, a["L"].size
-    mode = 0 if ms.turret is None else (1 if ms.turret.locked else 2)
-    tpos = (np.zeros(2) if ms.turret is None else np.asarray(
-        ms.turret.position if turret_position is None else turret_position, float))
+    q, n, m, mode, tpos = _layout(ms, q, turret_position)
     total, jac = np.empty(n), np.empty((n, n))
     pos, res, k = np.empty((m, 3)), np.empty((m, 5)), np.empty((m, 2, 2))
     single = ~a["multi"]

@@ -32,32 +32,41 @@ def _bracket(heading, rel: float):
 
 
 @numba.njit(cache=True)
+def _at_heading(table, j: int, heading, rel: float, axisymmetric: bool):
+    """Component ``j``'s 6 values (the table's dtype) at the relative heading ``rel``:
+    interpolated between the tabulated headings, or, for an axisymmetric body, the one
+    heading turned onto ``rel`` (horizontal force and roll-pitch moment rotated)."""
+    if axisymmetric or heading.size == 1:
+        v = table[j, 0].copy()
+        if axisymmetric:
+            turn = rel - heading[0]
+            c, s = math.cos(turn), math.sin(turn)
+            v[0], v[1] = c * v[0] - s * v[1], s * v[0] + c * v[1]
+            v[3], v[4] = c * v[3] - s * v[4], s * v[3] + c * v[4]
+        return v
+    i0, i1, w = _bracket(heading, rel)
+    return (1.0 - w) * table[j, i0] + w * table[j, i1]
+
+
+@numba.njit(cache=True)
+def _phase(j: int, t: float, x: float, y: float, omega, k, beta, phase) -> float:
+    """Phase of component ``j`` at time ``t`` at earth (x, y)."""
+    return phase[j] + k[j] * (x * math.cos(beta[j]) + y * math.sin(beta[j])) - omega[j] * t
+
+
+@numba.njit(cache=True)
 def excitation(t: float, x: float, y: float, psi: float, omega, amp, k, beta, phase,
                table, heading, axisymmetric: bool, ramp: float) -> np.ndarray:
     """The wave force (6,) [N, N m] in body axes; ``table`` (n, n_heading, 6) complex is
     the excitation of each component at the tabulated ``heading`` values (ascending, in
     [-pi, pi))."""
     out = np.zeros(6)
-    v = np.zeros(6)
     for j in range(omega.size):
-        rel = beta[j] - psi
-        ph = phase[j] + k[j] * (x * math.cos(beta[j]) + y * math.sin(beta[j])) - omega[j] * t
+        z = _at_heading(table, j, heading, beta[j] - psi, axisymmetric)
+        ph = _phase(j, t, x, y, omega, k, beta, phase)
         ca, sa = amp[j] * math.cos(ph), amp[j] * math.sin(ph)
-        if axisymmetric or heading.size == 1:
-            for d in range(6):
-                v[d] = table[j, 0, d].real * ca - table[j, 0, d].imag * sa
-            if axisymmetric:
-                turn = rel - heading[0]
-                c, s = math.cos(turn), math.sin(turn)
-                v[0], v[1] = c * v[0] - s * v[1], s * v[0] + c * v[1]
-                v[3], v[4] = c * v[3] - s * v[4], s * v[3] + c * v[4]
-        else:
-            i0, i1, w = _bracket(heading, rel)
-            for d in range(6):
-                z = (1.0 - w) * table[j, i0, d] + w * table[j, i1, d]
-                v[d] = z.real * ca - z.imag * sa
         for d in range(6):
-            out[d] += v[d]
+            out[d] += z[d].real * ca - z[d].imag * sa
     return out * ramp
 
 
@@ -74,23 +83,10 @@ def drift(t: float, x: float, y: float, psi: float, omega, amp, k, beta, phase, 
     re = np.zeros(6)
     im = np.zeros(6)
     mean = np.zeros(6)
-    v = np.zeros(6)
     for j in range(omega.size):
-        rel = beta[j] - psi
-        if axisymmetric or heading.size == 1:
-            for d in range(6):
-                v[d] = table[j, 0, d]
-            if axisymmetric:
-                turn = rel - heading[0]
-                c, s = math.cos(turn), math.sin(turn)
-                v[0], v[1] = c * v[0] - s * v[1], s * v[0] + c * v[1]
-                v[3], v[4] = c * v[3] - s * v[4], s * v[3] + c * v[4]
-        else:
-            i0, i1, w = _bracket(heading, rel)
-            for d in range(6):
-                v[d] = (1.0 - w) * table[j, i0, d] + w * table[j, i1, d]
+        v = _at_heading(table, j, heading, beta[j] - psi, axisymmetric)
         a2 = amp[j] * amp[j]
-        ph = phase[j] + k[j] * (x * math.cos(beta[j]) + y * math.sin(beta[j])) - omega[j] * t
+        ph = _phase(j, t, x, y, omega, k, beta, phase)
         for d in range(6):
             mean[d] += a2 * v[d]
             if newman:
