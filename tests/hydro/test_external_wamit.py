@@ -3,8 +3,9 @@ semi, WEC-Sim sphere, ellipsoid and cylinder; ``../shared/data/external/wamit/``
 folder's SOURCE.md gives origin and license), end to end through ``moorsim hydro FILE.1
 -o db.nc``: exit 0, the frequencies the run has, and the warnings a user needs.
 
-The folder is found beside the repository (``<repo>/../shared/data/external/wamit``) or
-at ``$MOORSIM_EXTERNAL_WAMIT``; the tests skip where it is absent.
+The sets are copied unchanged in ``tests/data/external_wamit`` (each folder's
+``SOURCE.md`` gives repository, commit and licence); ``$MOORSIM_EXTERNAL_WAMIT`` points
+elsewhere.
 """
 
 from __future__ import annotations
@@ -21,8 +22,7 @@ from moorsim.hydro.database import read_database
 from moorsim.io.wamit import read_wamit
 
 EXTERNAL = Path(os.environ.get(
-    "MOORSIM_EXTERNAL_WAMIT",
-    Path(__file__).resolve().parents[2].parent / "shared" / "data" / "external" / "wamit"))
+    "MOORSIM_EXTERNAL_WAMIT", Path(__file__).resolve().parents[1] / "data" / "external_wamit"))
 needs_external = pytest.mark.skipif(not EXTERNAL.is_dir(),
                                     reason=f"external WAMIT sets absent ({EXTERNAL})")
 
