@@ -8,7 +8,8 @@ the two trees.
 
 Prints, per tree: the FPSO loci continuation time, the ``n_grid`` x ``n_grid`` region
 grid time, and the points/s of an ``n_sweep`` x ``n_sweep`` SPM stability sweep
-in-process and on 1 and 2 Dask workers, with the parallel efficiency on 2 workers.
+in-process and on 1 and 2 Dask workers, with the parallel efficiency on 2 workers; each
+the best of three runs (the grid of two).
 """
 
 from __future__ import annotations
@@ -45,23 +46,30 @@ except ImportError:  # the revision before the System interface
     run_loci = lambda: case_loci(CASE, KEYS, BOX, [])
     run_grid = lambda: case_region_grid(CASE, KEYS, xs, hs, [])
     run_sweep = lambda p, out, **kw: sw.sweep("bernitsas1986-spm1", p, out, **kw)
-def timed(f):
-    t0 = time.perf_counter(); f(); return time.perf_counter() - t0
+def timed(f, repeat=3):
+    best = float("inf")
+    for _ in range(repeat):  # best of: the machine's other work only ever adds time
+        t0 = time.perf_counter(); f(); best = min(best, time.perf_counter() - t0)
+    return best
 run_loci()
-out = {"loci_s": timed(run_loci), "grid_s": timed(run_grid)}
+out = {"loci_s": timed(run_loci), "grid_s": timed(run_grid, 2)}
 from distributed import Client, LocalCluster
 params = {"current.speed_kn": np.linspace(1.0, 3.0, n_sweep),
           "vessel.fairlead_x_m": np.linspace(20.0, 35.0, n_sweep)}
 warm = {"current.speed_kn": np.array([1.0, 2.0]), "vessel.fairlead_x_m": np.array([25.0])}
 points = n_sweep * n_sweep
+import itertools
+fresh = itertools.count()
 with tempfile.TemporaryDirectory() as tmp:
-    out["local_pts"] = points / timed(lambda: run_sweep(params, Path(tmp) / "l.nc"))
+    out["local_pts"] = points / timed(
+        lambda: run_sweep(params, Path(tmp) / f"l{next(fresh)}.nc"))
     for w in (1, 2):
         with LocalCluster(n_workers=w, threads_per_worker=1, processes=True,
                           dashboard_address=None) as c, Client(c) as client:
             run_sweep(warm, Path(tmp) / f"w{w}.nc", scheduler=client)
             out[f"dask{w}_pts"] = points / timed(
-                lambda: run_sweep(params, Path(tmp) / f"d{w}.nc", scheduler=client))
+                lambda: run_sweep(params, Path(tmp) / f"d{next(fresh)}.nc",
+                                  scheduler=client))
 print("RESULT " + json.dumps(out))
 '''
 
