@@ -1,0 +1,38 @@
+"""Wave headings of a database over the full circle (moorsim.hydro.transfer): the
+periodic interpolation across +-180 deg and the mirror completion of a [0, 180] set."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from moorsim.hydro.transfer import MIRROR, _full_circle, heading_weights
+
+
+def test_interpolation_wraps_across_180_degrees():
+    heading = np.radians([-180.0, -90.0, 0.0, 90.0])
+    i0, i1, w = heading_weights(heading, np.radians([135.0, -135.0, 180.0, 45.0]))
+    # 135 deg lies between 90 (index 3) and 180 = -180 (index 0), halfway
+    assert (i0[0], i1[0]) == (3, 0) and w[0] == pytest.approx(0.5)
+    # -135 lies between -180 and -90, halfway
+    assert (i0[1], i1[1]) == (0, 1) and w[1] == pytest.approx(0.5)
+    assert (i0[2], w[2]) == (0, pytest.approx(0.0))  # 180 is -180 itself
+    assert (i0[3], i1[3]) == (2, 3) and w[3] == pytest.approx(0.5)
+
+
+def test_a_half_circle_is_completed_by_its_mirror_image():
+    beta = np.radians([0.0, 45.0, 90.0, 135.0, 180.0])
+    values = np.arange(5 * 6, dtype=complex).reshape(1, 5, 6) + 1.0
+    b, v = _full_circle(beta, values, MIRROR)
+    assert np.allclose(np.degrees(b), [-180, -135, -90, -45, 0, 45, 90, 135])
+    # X(-45 deg) = S X(45 deg): sway, roll and yaw change sign
+    at45, atm45 = v[0, 5], v[0, 3]
+    assert np.allclose(atm45, at45 * MIRROR)
+    assert np.allclose(v[0, 0], values[0, 4])  # 180 kept once (as -180)
+
+
+def test_a_full_circle_is_kept_as_given():
+    beta = np.radians(np.arange(-180.0, 180.0, 30.0))
+    values = np.random.default_rng(1).normal(size=(2, beta.size, 6)) + 0j
+    b, v = _full_circle(beta, values, MIRROR)
+    assert np.allclose(b, beta) and np.allclose(v, values)
