@@ -165,6 +165,9 @@ def test_irregular_sea_matches_the_frequency_domain(sphere):
     fd = response(system, omega, spectrum(omega), 0.0)
     sigma = float(ds.statistics.sel(channel="z", statistic="std"))
     assert sigma == pytest.approx(float(fd["std"][2]), rel=0.05)
+    # the run reports the linear response of its own components beside it (measured
+    # 0.585343 m against 0.585344 m of the continuous spectrum; the run 0.586230 m)
+    assert sigma == pytest.approx(float(ds.std_linear.sel(channel="z")), rel=0.02)
     s_fd = fd.response_spectrum.values[:, 2]
     cum = np.concatenate([[0.0], np.cumsum(0.5 * (s_fd[1:] + s_fd[:-1]) * np.diff(omega))])
     edges = np.interp(np.linspace(0.0, cum[-1], 11), cum, omega)

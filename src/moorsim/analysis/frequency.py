@@ -133,3 +133,49 @@ def decay(system, x0, t, omega_max: float = 40.0, n_omega: int = 40001) -> np.nd
         c = np.cos(np.outer(t[i:i + 64], w))
         out[i:i + 64, free] = np.trapezoid(c[:, :, None] * re[None], w, axis=1)
     return 2.0 / np.pi * out
+
+
+def component_response(system, x_eq: np.ndarray | None = None) -> np.ndarray:
+    """Complex motion amplitudes (n_components, 6) of the free DOFs in the case's sea,
+    component by component (each at its own frequency and its heading relative to the
+    equilibrium heading), in the phase convention of the components: the linear response
+    the time domain must reproduce."""
+    w = system.case.waves
+    if x_eq is None:
+        x_eq = find_equilibria(system)[0][0]
+    h = transfer(system, w.omega, x_eq)
+    table = excitation_table(system.case.body.database, system.case.body.axisymmetric)
+    vals = table.at_frequencies(w.omega)
+    rel = w.direction - x_eq[5]
+    if system.case.body.axisymmetric:
+        x = _turned(vals[:, 0], rel - table.heading[0])
+    else:
+        i0, i1, wt = heading_weights(table.heading, rel)
+        rows = np.arange(w.size)
+        x = (1 - wt)[:, None] * vals[rows, i0] + wt[:, None] * vals[rows, i1]
+    return np.einsum("nij,nj->ni", h, x) * w.complex_amplitudes(x_eq[0], x_eq[1])[:, None]
+
+
+def _turned(x: np.ndarray, turn: np.ndarray) -> np.ndarray:
+    """Loads (n, 6) of an axisymmetric body turned by ``turn`` (n,) [rad]: the
+    horizontal force and the roll-pitch moment rotate."""
+    c, s = np.cos(turn), np.sin(turn)
+    out = x.copy()
+    for a, b in ((0, 1), (3, 4)):
+        out[:, a], out[:, b] = c * x[:, a] - s * x[:, b], s * x[:, a] + c * x[:, b]
+    return out
+
+
+def linear_spectra(system, omega_bins: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The linear response of the case's own components: standard deviation (6,) of
+    each DOF and its spectral density (6, n_bins) on the Welch frequencies
+    ``omega_bins`` [rad/s] (each component's variance in the bin that holds it)."""
+    w = system.case.waves
+    var = 0.5 * np.abs(component_response(system)) ** 2  # (n, 6)
+    edges = np.concatenate([[0.0], 0.5 * (omega_bins[1:] + omega_bins[:-1]),
+                            [omega_bins[-1] + 0.5 * (omega_bins[-1] - omega_bins[-2])]])
+    k = np.clip(np.searchsorted(edges, w.omega) - 1, 0, omega_bins.size - 1)
+    dens = np.zeros((6, omega_bins.size))
+    for d in range(6):
+        np.add.at(dens[d], k, var[:, d])
+    return np.sqrt(var.sum(axis=0)), dens / np.diff(edges)[None, :]

@@ -264,8 +264,31 @@ def _statistics(system, ds: xr.Dataset, skip_s: float, diverged: str) -> xr.Data
         return xr.Dataset(attrs={"verdict": "too short for statistics",
                                  "verdict_message": diverged or "run too short"})
     out = stats_dataset(t, channels, skip_s)
+    if system.has_frequency_domain() and getattr(system.case, "waves", None) is not None:
+        out = _with_linear(system, out)
     out.attrs.update(verdict="diverged" if diverged else "forced response",
                      verdict_message=diverged or "statistics of the forced response")
+    return out
+
+
+def _with_linear(system, out: xr.Dataset) -> xr.Dataset:
+    """The frequency-domain response of the same components beside the measured one:
+    ``std_linear`` per motion channel and ``spectrum_linear`` on the Welch grid."""
+    from .frequency import linear_spectra
+
+    std, dens = linear_spectra(system, out.omega_welch.values)
+    names = list(out.channel.values)
+    positions = list(system.positions())
+    rows = [positions.index(c) if c in positions else -1 for c in names]
+    waves = system.case.waves
+    own = {"wave_elevation": float(np.sqrt(0.5 * np.sum(waves.amplitude**2)))}
+    out["std_linear"] = ("channel", np.array([std[r] if r >= 0 else own.get(c, np.nan)
+                                              for r, c in zip(rows, names, strict=True)]),
+                         {"long_name": "standard deviation of the linear frequency-domain "
+                                       "response to the same components"})
+    out["spectrum_linear"] = (("channel", "omega_welch"), np.array(
+        [dens[r] if r >= 0 else np.full(dens.shape[1], np.nan) for r in rows]),
+        {"long_name": "linear response spectrum of the same components"})
     return out
 
 

@@ -62,7 +62,12 @@ def plot_waves_run(ds: xr.Dataset, out: Path) -> list[Path]:
         for name in ds.channel.values:
             spec = ds.spectrum.sel(channel=name).values
             if np.any(spec > 0):
-                ax.semilogy(ds.omega_welch.values, spec, lw=0.8, label=str(name))
+                line, = ax.semilogy(ds.omega_welch.values, spec, lw=0.8, label=str(name))
+            if "spectrum_linear" in ds and np.any(ds.spectrum_linear.sel(channel=name) > 0):
+                lin = ds.spectrum_linear.sel(channel=name).values
+                ax.semilogy(ds.omega_welch.values, np.where(lin > 0, lin, np.nan), ".",
+                            ms=2.5, color=line.get_color(),
+                            label=f"{name}, frequency domain (same components)")
         ax.set_xlabel("omega [rad/s]")
         ax.set_ylabel("S [unit^2 s/rad]")
         ax.set_xlim(0, min(4.0, float(ds.omega_welch.values.max())))

@@ -194,6 +194,11 @@ class BaseSystem:
         elevation), at times ``t`` (n,) and states ``y`` (n, m)."""
         return {}
 
+    def has_frequency_domain(self) -> bool:
+        """True when :mod:`moorsim.analysis.frequency` can linearise the system (a body
+        with a hydrodynamic database)."""
+        return False
+
     def forced(self) -> bool:
         """True when the system is driven by a time-varying load (waves): a simulation
         then reports statistics rather than a verdict on its long-run behaviour."""

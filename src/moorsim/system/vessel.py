@@ -244,6 +244,10 @@ class VesselSystem(BaseSystem):
         """The case's integrator (fixed-step RK4 by default; the convolution needs it)."""
         return self.case.method
 
+    def has_frequency_domain(self) -> bool:
+        """True: the frequency-domain response of :mod:`moorsim.analysis.frequency`."""
+        return True
+
     def forced(self) -> bool:
         """True in waves or gusts: a simulation's verdict is then its statistics."""
         return self._xc is not None or self.case.gusts is not None
