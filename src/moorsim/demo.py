@@ -3,7 +3,9 @@
 For each of the six bundled SPM cases: all equilibria with eigenvalues and classification
 (the paper's Tables 1-2), a simulation from the case's initial condition showing the
 behaviour the paper reports, NetCDF results and PNG plots, and ``summary.md``; then the
-static equilibrium and line tensions of the bundled catenary mooring cases.
+static equilibrium and line tensions of the bundled catenary mooring cases, a
+continuation, the FPSO region chart, and a floating sphere's decay in the Cummins time
+domain against its frequency-domain solution.
 """
 
 from __future__ import annotations
@@ -70,7 +72,7 @@ def run_demo(out_dir: Path, console: Console, with_progress) -> None:
         lines.append(f"| {name} | {sim.attrs['verdict_message']} | {PAPER[name]} | "
                      f"{', '.join(p.name for p in pngs)} |")
     moor_lines = _moorings(out_dir, console)
-    dyn_lines = _dynamics(out_dir, console)
+    dyn_lines = _dynamics(out_dir, console) + _waves(out_dir, console)
     _summary(out_dir, rows, lines, moor_lines, dyn_lines)
     console.print(f"results in {out_dir}/ (summary.md, *.nc, *.png)")
 
@@ -127,6 +129,28 @@ def _dynamics(out_dir: Path, console: Console) -> list[str]:
     return [f"| SPM 1, continuation in propeller thrust | {found} |",
             f"| Garza-Rios & Bernitsas FPSO, region chart at 1 % ABS | regions {regions}; "
             f"loci: {kinds} |"]
+
+
+def _waves(out_dir: Path, console: Console) -> list[str]:
+    """The OES Task 10 sphere: heave decay in the Cummins time domain against the inverse
+    transform of its transfer function, and its heave RAO."""
+    from .analysis.frequency import decay, response
+
+    loaded = api.load("oes-sphere-decay")
+    sim = simulate(loaded.system, case_hash=loaded.case_hash)
+    path = write_dataset(sim, out_dir / "oes-sphere-decay_simulation.nc")
+    plot_dataset(sim, path)
+    oracle = decay(loaded.system, [0, 0, 1.0, 0, 0, 0], sim.time.values)[:, 2]
+    worst = float(np.max(np.abs(sim.z.values - oracle)))
+    omega = np.linspace(0.2, 3.0, 141)
+    rao = response(loaded.system, omega, np.zeros_like(omega))
+    path = write_dataset(rao, out_dir / "oes-sphere-decay_rao.nc")
+    plot_dataset(rao, path)
+    peak = float(rao.rao_amplitude.sel(dof="heave").max())
+    console.print(f"[bold]oes-sphere-decay[/]: heave decay from 1 m, largest difference "
+                  f"from the frequency domain {worst:.2e} m; heave RAO peak {peak:.3f} m/m")
+    return [f"| OES sphere heave decay (Cummins, state space) | within {worst:.2e} m of "
+            f"the frequency-domain solution; RAO peak {peak:.3f} m/m |"]
 
 
 def _summary(out_dir: Path, rows, lines, moor_lines, dyn_lines) -> None:

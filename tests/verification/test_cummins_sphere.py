@@ -40,14 +40,16 @@ def _system(case, **changes) -> VesselSystem:
     return VesselSystem(dataclasses.replace(case, **changes))
 
 
+@pytest.mark.parametrize("method", ["RK4", "ABM4"])
 @pytest.mark.parametrize("radiation", ["state-space", "convolution"])
 @pytest.mark.parametrize("dt", [0.05, 0.02])
-def test_heave_decay_matches_the_frequency_domain(sphere, radiation, dt):
+def test_heave_decay_matches_the_frequency_domain(sphere, radiation, dt, method):
     # Issue 11: heave decay within 1 % of the initial amplitude over 60 s, both radiation
-    # models, two time steps. Measured (t <= 40 s): state space 8.8e-4 m at both steps,
-    # convolution 4.7e-4 m (0.05 s) and 3.7e-4 m (0.02 s), for x0 = 1 m.
+    # models, two time steps, both fixed-step schemes. Measured, x0 = 1 m: state space
+    # 2.0e-3 m (RK4 and ABM4, both steps; the fit of the heave K(t) is the limit),
+    # convolution 7.8e-4 m (0.05 s) and 6.9e-4/7.0e-4 m (0.02 s, RK4/ABM4).
     settings = dataclasses.replace(sphere.case.simulation, time_step_s=dt)
-    system = _system(sphere.case, radiation=radiation, simulation=settings)
+    system = _system(sphere.case, radiation=radiation, simulation=settings, method=method)
     ds = simulate(system, t_end_s=60.0, output_step_s=0.1,
                   initial=InitialCondition(from_equilibrium=1, dz_m=1.0))
     t = ds.time.values
@@ -70,9 +72,10 @@ def test_decay_time_step_is_the_one_asked(sphere):
 def test_heave_decay_against_the_oes_codes(sphere):
     # PREDICTED. OES Task 10 heave decay from 1 m (normalised), InWave+H (Lin) and the
     # median of the four linear codes (ProteusDS, InWave, WavEC, InWave+H), 0-40 s.
-    # Measured: moorsim - InWave+H at most 0.0091 m; the frequency-domain oracle of the
-    # same WAMIT files differs from InWave+H by 0.0085 m (SOURCE.md says 0.0085), from the
-    # linear median by 0.019 m. Tolerances: 0.015 m and 0.03 m.
+    # Measured: moorsim - InWave+H at most 0.0092 m, moorsim - linear median 0.020 m; the
+    # frequency-domain oracle of the same WAMIT files differs from InWave+H by 0.0085 m
+    # (SOURCE.md says 0.0085), from the linear median by 0.019 m. Tolerances: 0.015 m and
+    # 0.03 m.
     ref = np.loadtxt(OES / "sphere_decay_ref_data.txt", skiprows=1)
     ds = simulate(VesselSystem(sphere.case), t_end_s=40.0, output_step_s=0.05)
     z = np.interp(ref[:, 0], ds.time.values, ds.z.values)

@@ -202,7 +202,7 @@ def simulate(system, t_end_s: float | None = None, initial: InitialCondition | N
     stab = stability_analysis(system, case_hash=case_hash) if stab is None else stab
     _warn_output_step(stab, dt)
     if method in FIXED:
-        _check_fixed_step(stab, settings.time_step_s or dt)
+        _check_fixed_step(system, stab, settings.time_step_s or dt, method)
     y0 = initial_state(system, initial or settings.initial, stab)
     events = system.events(tension_limit_N=tension_limit_N)
     t, y, ev_t, ev_kind, diverged = run(system, y0, t_end, dt, rtol, events, method,
@@ -308,21 +308,30 @@ def _refine_cycle(system, start: np.ndarray, period: float) -> dict:
             "limit_cycle_stable": int(orbit.stable)}
 
 
-#: RK4's stability limit |lambda| h on the negative real axis is 2.785; on the imaginary
-#: axis 2.828. Refused above RK4_LIMIT, warned above 20 steps per shortest period.
-RK4_LIMIT = 2.5
+#: |lambda| h refused above, per fixed-step method: RK4's stability limit is 2.785 on the
+#: negative real axis and 2.828 on the imaginary one; ABM4 (PECE) is stable to about 1.3
+#: on the real axis and 1.0 near the imaginary one. Warned below 20 steps a period.
+STEP_LIMIT = {"RK4": 2.5, "ABM4": 0.9}
 
 
-def _check_fixed_step(stab: xr.Dataset, step: float) -> None:
+def _check_fixed_step(system, stab: xr.Dataset, step: float, method: str) -> None:
     """A fixed step against the fastest eigenvalue (refused where RK4 would be unstable)
-    and the shortest natural period (warned below 20 steps per period)."""
+    and the shortest natural period of a motion mode (warned below 20 steps per period;
+    modes living mostly in internal states, e.g. the radiation memory, are not motions)."""
     lam = np.abs(stab.eigenvalue_real.values + 1j * stab.eigenvalue_imag.values)
     lam = lam[np.isfinite(lam)]
-    if lam.size and lam.max() * step > RK4_LIMIT:
-        raise CaseError(f"simulation.time_step_s: {step:g} s is too long for RK4: the "
+    limit = STEP_LIMIT[method]
+    if lam.size and lam.max() * step > limit:
+        raise CaseError(f"simulation.time_step_s: {step:g} s is too long for {method}: the "
                         f"fastest mode has |lambda| = {lam.max():.4g} 1/s; allowed: at most "
-                        f"{RK4_LIMIT / lam.max():.3g} s")
-    periods = stab.natural_period.values
+                        f"{limit / lam.max():.3g} s")
+    motion = np.array([n in system.positions() or n in VELOCITIES
+                       for n in system.state_names])
+    vec = np.abs(stab.eigenvector_real.values + 1j * stab.eigenvector_imag.values)
+    vec = vec / system.state_scales()[None, :, None]
+    share = (np.linalg.norm(vec[:, motion], axis=1)
+             / np.maximum(np.linalg.norm(vec, axis=1), 1e-300))
+    periods = np.where(share >= 0.5, stab.natural_period.values, np.inf)
     finite = periods[np.isfinite(periods)]
     if finite.size and step > finite.min() / 20.0:
         LOG.warning("fixed step %.4g s gives fewer than 20 steps in the shortest natural "

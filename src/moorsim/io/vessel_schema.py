@@ -188,8 +188,8 @@ class VesselSimulationSpec(Strict):
         0.1, description="output interval [s]")
     time_step_s: Annotated[float, Field(gt=0, le=10)] | None = Field(
         None, description="fixed integration step [s] (default: the output step)")
-    method: Literal["RK4", "DOP853", "RK45", "Radau", "LSODA"] = Field(
-        "RK4", description="integrator")
+    method: Literal["RK4", "ABM4", "DOP853", "RK45", "Radau", "LSODA"] = Field(
+        "RK4", description="integrator (RK4, ABM4: fixed step; the others adaptive)")
     rtol: Annotated[float, Field(gt=0, lt=1e-2)] = Field(1e-7, description="adaptive "
                                                           "integrators: relative tolerance")
     statistics_skip_s: NonNegative = Field(0.0, description="start-up time left out of "
@@ -217,6 +217,7 @@ class VesselCaseSpec(Strict):
 
     @model_validator(mode="after")
     def _methods(self) -> VesselCaseSpec:
-        if self.radiation == "convolution" and self.simulation.method != "RK4":
-            raise ValueError("radiation: convolution needs simulation.method: RK4")
+        if self.radiation == "convolution" and self.simulation.method not in ("RK4", "ABM4"):
+            raise ValueError("radiation: convolution needs a fixed-step simulation.method "
+                             "(RK4 or ABM4)")
         return self

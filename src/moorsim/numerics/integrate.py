@@ -24,9 +24,11 @@ METHODS: dict[str, str] = {
     "RK45": "explicit Runge-Kutta of order 5(4), Dormand-Prince (non-stiff)",
     "RK4": "classical Runge-Kutta of order 4, fixed step (with the convolution memory "
            "of the radiation force where the system has one)",
+    "ABM4": "Adams-Bashforth-Moulton predictor-corrector of order 4, fixed step (PECE, "
+            "started by RK4; with the convolution memory where the system has one)",
 }
 #: methods with a fixed step (given by ``step``), not error-controlled
-FIXED = ("RK4",)
+FIXED = ("RK4", "ABM4")
 
 
 @dataclass(frozen=True)
@@ -72,7 +74,7 @@ def integrate(rhs: Callable[[float, np.ndarray], np.ndarray], t_span: tuple[floa
     """
     check_method(method)
     if method in FIXED:
-        return _fixed(rhs, t_span, y0, t_eval, events, step, memory)
+        return _fixed(rhs, t_span, y0, t_eval, events, step, memory, method)
     with np.errstate(over="ignore", invalid="ignore"):
         sol = solve_ivp(rhs, t_span, np.asarray(y0, float), method=method, t_eval=t_eval,
                         rtol=rtol, atol=atol, events=events, dense_output=dense)
@@ -81,39 +83,65 @@ def integrate(rhs: Callable[[float, np.ndarray], np.ndarray], t_span: tuple[floa
                        sol.sol if dense else None)
 
 
-def _fixed(rhs, t_span, y0, t_eval, events, step, memory) -> Integration:
-    """RK4 from output time to output time, events located between steps."""
-    from .memory import rk4
+def _fixed(rhs, t_span, y0, t_eval, events, step, memory, method) -> Integration:
+    """A fixed-step scheme over the span: in one sweep of equal steps where the output
+    times are equally spaced from the start (a multistep scheme then keeps its history),
+    else output interval by output interval; events located between steps."""
+    from .memory import abm4, rk4
 
+    scheme = {"RK4": rk4, "ABM4": abm4}[method]
     if step is None or not step > 0:
-        raise CaseError(f"integrator RK4: a step > 0 s is needed (got {step!r})")
+        raise CaseError(f"integrator {method}: a step > 0 s is needed (got {step!r})")
     t0, t1 = float(t_span[0]), float(t_span[1])
     outs = np.asarray(t_eval if t_eval is not None else [t1], float)
+    gaps = np.diff(np.concatenate([[t0], outs]))
+    if outs.size and np.allclose(gaps, gaps[0], rtol=1e-9, atol=0.0):
+        per = max(1, int(np.ceil(gaps[0] / step - 1e-9)))
+        h = gaps[0] / per
+        with np.errstate(over="ignore", invalid="ignore"):
+            states = scheme(rhs, t0, y0, h, per * outs.size, memory)
+        times = t0 + h * np.arange(1, per * outs.size + 1)
+        return _collect(times, states, per, y0, t0, events)
+    pieces_t, pieces_y = [], []
+    t, y = t0, np.asarray(y0, float)
+    for target in outs:
+        n = max(1, int(np.ceil((target - t) / step - 1e-9)))
+        h = (target - t) / n
+        with np.errstate(over="ignore", invalid="ignore"):
+            pieces_y.append(scheme(rhs, t, y, h, n, memory))
+        pieces_t.append(t + h * np.arange(1, n + 1))
+        t, y = target, pieces_y[-1][-1]
+    times, states = np.concatenate(pieces_t), np.concatenate(pieces_y)
+    keep = np.isin(times, outs)
+    return _collect(times, states, None, y0, t0, events, keep)
+
+
+def _collect(times, states, per, y0, t0, events, keep=None) -> Integration:
+    """The output states of a fixed-step sweep (every ``per``-th step, or ``keep``),
+    cut at the first terminal event or non-finite state."""
     events = list(events or [])
-    y = np.asarray(y0, float)
-    t = t0
-    ts, ys, hits = [], [], [[] for _ in events]
-    g_old = [float(e(t, y)) for e in events]
-    with np.errstate(over="ignore", invalid="ignore"):
-        for target in outs:
-            n = max(1, int(np.ceil((target - t) / step - 1e-9)))
-            h = (target - t) / n
-            states = rk4(rhs, t, y, h, n, memory)
-            for k in range(n):
-                tk, yk = t + (k + 1) * h, states[k]
-                stop = _events(events, g_old, hits, tk - h, tk, yk)
-                if stop or not np.all(np.isfinite(yk)):
-                    ts.append(tk)
-                    ys.append(yk)
-                    status = 1 if stop else -1
-                    return Integration(np.array(ts), np.array(ys),
-                                       [np.array(h_) for h_ in hits], status,
-                                       "a terminal event" if stop else "non-finite state")
-            t, y = target, states[-1]
-            ts.append(t)
-            ys.append(y)
-    return Integration(np.array(ts), np.array(ys).reshape(len(ts), -1),
-                       [np.array(h_) for h_ in hits], 0, "fixed-step run finished")
+    hits = [[] for _ in events]
+    g_old = [float(e(t0, np.asarray(y0, float))) for e in events]
+    mask = np.zeros(times.size, bool)
+    if keep is not None:
+        mask[keep] = True
+    else:
+        mask[per - 1::per] = True
+    status, message, end = 0, "fixed-step run finished", times.size
+    prev = t0
+    for k in range(times.size):
+        finite = bool(np.all(np.isfinite(states[k])))
+        stop = finite and _events(events, g_old, hits, prev, times[k], states[k])
+        prev = times[k]
+        if stop or not finite:
+            status = 1 if stop else -1
+            message = "a terminal event" if stop else "non-finite state"
+            end = k + 1
+            mask[k] = True
+            break
+    mask[end:] = False
+    return Integration(times[mask], states[mask], [np.array(h_) for h_ in hits], status,
+                       message)
 
 
 def _events(events, g_old, hits, ta, tb, yb) -> bool:

@@ -1,5 +1,9 @@
-"""Fixed-step integration: classical RK4, and RK4 with a convolution memory term (the
-radiation force of Cummins' equation computed directly from the velocity history).
+"""Fixed-step integration: classical RK4 and the fourth-order Adams-Bashforth-Moulton
+predictor-corrector (van Oortmerssen's seed time domain is a predictor-corrector too:
+velocities extrapolated, Simpson's rule, corrected; ABM4 is the standard fourth-order
+member of that family, not his exact scheme), each
+optionally with a convolution memory term (the radiation force of Cummins' equation
+computed directly from the velocity history).
 
 The memory force at time ``t`` is ``mu(t) = int_0^t K(t - s) v(s) ds`` with ``K``
 (n, 6, 6) sampled every half step ``h / 2`` and ``v`` the six body velocities. The
@@ -105,3 +109,62 @@ def rk4(f: Callable, t0: float, y0: np.ndarray, h: float, n_steps: int,
             memory.append(y[memory.velocity_index])
         out[k] = y
     return out
+
+
+#: Adams-Bashforth (predictor) and Adams-Moulton (corrector) weights of order 4
+AB4 = np.array([55.0, -59.0, 37.0, -9.0]) / 24.0
+AM4 = np.array([9.0, 19.0, -5.0, 1.0]) / 24.0
+
+
+def abm4(f: Callable, t0: float, y0: np.ndarray, h: float, n_steps: int,
+         memory: Memory | None = None) -> np.ndarray:
+    """``n_steps`` steps of ``h`` [s] by the Adams-Bashforth-Moulton predictor-corrector
+    of order 4 (PECE: predict with AB4, evaluate, correct with AM4, evaluate), started by
+    three RK4 steps; one right-hand side evaluation per stage at the step points only, so
+    with ``memory`` the convolution is needed at the step points (``mu`` with the
+    predicted velocity at the new step). Returns the states (n_steps, n)."""
+    y = np.asarray(y0, float).copy()
+    out = np.empty((n_steps, y.size))
+    start = min(3, n_steps)
+    if start:
+        out[:start] = rk4(f, t0, y, h, start, memory)
+
+    def call(t, z, c2):
+        if memory is None:
+            return f(t, z)
+        return f(t, z, memory.force(c2, z[memory.velocity_index]))
+
+    if n_steps <= 3:
+        return out
+    states = [y, *out[:3]]
+    if memory is not None:  # the derivatives at the four step points taken so far
+        derivs = [f(t0 + k * h, z, _mu_at(memory, k, z)) for k, z in enumerate(states)]
+    else:
+        derivs = [f(t0 + k * h, z) for k, z in enumerate(states)]
+    y = states[-1]
+    for k in range(3, n_steps):
+        t = t0 + k * h
+        hist = derivs[-1:-5:-1]  # f_n, f_{n-1}, f_{n-2}, f_{n-3}
+        pred = y + h * sum(w * d for w, d in zip(AB4, hist, strict=True))
+        f_pred = call(t + h, pred, 2)
+        y = y + h * (AM4[0] * f_pred + sum(w * d for w, d in zip(AM4[1:], hist[:3],
+                                                                  strict=True)))
+        if memory is not None:
+            memory.append(y[memory.velocity_index])
+            derivs.append(f(t + h, y, memory.force(0, y[memory.velocity_index])))
+        else:
+            derivs.append(f(t + h, y))
+        derivs = derivs[-4:]
+        out[k] = y
+    return out
+
+
+def _mu_at(memory: Memory, k: int, z: np.ndarray) -> np.ndarray:
+    """The memory force at the k-th of the last four step points already in the history
+    (the latest is the last one), for the start-up derivatives."""
+    saved = memory.count
+    memory.count = saved - (3 - k)
+    try:
+        return memory.force(0, z[memory.velocity_index])
+    finally:
+        memory.count = saved
