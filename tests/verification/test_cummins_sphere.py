@@ -179,3 +179,29 @@ def test_irregular_sea_matches_the_frequency_domain(sphere):
         td, fdm = (w >= a) & (w < b), (omega >= a) & (omega < b)
         ratio = np.trapezoid(s_td[td], w[td]) / np.trapezoid(s_fd[fdm], omega[fdm])
         assert ratio == pytest.approx(1.0, abs=0.15), (a, b, ratio)
+
+
+def test_quadratic_damping_against_its_stochastic_linearisation(sphere):
+    # Quadratic heave damping 4e5 N s^2/m^2 in the 3-hour JONSWAP sea above: the time
+    # domain (the damping exactly, B_q |w| w) against the frequency domain with the
+    # damping linearised for the sea state (B_eq = sqrt(8/pi) sigma_v B_q, iterated;
+    # Gaussian response). Measured: B_eq 2.41e5 N s/m; sigma 0.3934 m (time domain)
+    # against 0.3827 m (linearised), 2.7 %; without the damping 0.585 m. Tolerance 5 %
+    # (the linearisation's own error for a response this damped is a few per cent).
+    from moorsim.analysis.frequency import response
+    from moorsim.physics.waves import irregular, jonswap
+
+    def spectrum(x):
+        return jonswap(x, 2.0, 7.0)
+
+    waves = irregular(spectrum, 400, 0.3, 4.0, seed=5, depth=50.0, g=9.81, ramp_s=30.0)
+    body = dataclasses.replace(sphere.case.body,
+                               quadratic_damping=np.array([0, 0, 4e5, 0, 0, 0]))
+    settings = dataclasses.replace(sphere.case.simulation, statistics_skip_s=60.0)
+    system = _system(sphere.case, body=body, waves=waves, simulation=settings)
+    omega = np.linspace(0.3, 4.0, 3701)
+    fd = response(system, omega, spectrum(omega))
+    assert float(fd.equivalent_damping.sel(dof="heave")) == pytest.approx(2.41e5, rel=0.01)
+    ds = simulate(system, t_end_s=3 * 3600.0 + 60.0, output_step_s=0.1)
+    sigma = float(ds.statistics.sel(channel="z", statistic="std"))
+    assert sigma == pytest.approx(float(fd["std"][2]), rel=0.05)

@@ -11,8 +11,8 @@ with ``C + K`` and ``B_lin`` the linearised restoring (hydrostatics, mooring lin
 springs) and damping (linear viscous, current and wind terms) of the System's own loads
 at the equilibrium (central differences), ``A`` and ``B`` the database's added mass and
 radiation damping and ``X`` its excitation per unit wave amplitude. Quadratic viscous
-damping has no linear part at rest and is left out here (it is zero in the linearised
-response: a case that relies on it should linearise it for its sea state).
+damping has no linear part at rest: :func:`response` linearises it for its sea state
+(stochastic linearisation, :func:`equivalent_damping`); a bare RAO leaves it out.
 """
 
 from __future__ import annotations
@@ -46,12 +46,16 @@ def linearised(system, x_eq: np.ndarray | None = None) -> tuple[np.ndarray, np.n
     return k, b
 
 
-def transfer(system, omega, x_eq: np.ndarray | None = None) -> np.ndarray:
+def transfer(system, omega, x_eq: np.ndarray | None = None,
+             extra_damping: np.ndarray | None = None) -> np.ndarray:
     """The admittance ``H(omega)`` (n, 6, 6): motion per unit force of the free DOFs
-    (zero rows and columns for fixed ones)."""
+    (zero rows and columns for fixed ones); ``extra_damping`` (6,) [N s/m, N m s/rad]:
+    added to the diagonal (the linearised quadratic damping)."""
     w = np.atleast_1d(np.asarray(omega, float))
     body = system.case.body
     k, b_lin = linearised(system, x_eq)
+    if extra_damping is not None:
+        b_lin = b_lin + np.diag(extra_damping)
     a, b = radiation_at(body.database, w)
     m = body.rigid_mass()
     free = body.free
@@ -72,19 +76,45 @@ def excitation_at(system, omega, heading: float) -> np.ndarray:
     return (1.0 - wt[0]) * vals[:, i0[0]] + wt[0] * vals[:, i1[0]]
 
 
-def rao(system, omega, heading: float = 0.0, x_eq: np.ndarray | None = None) -> np.ndarray:
+def rao(system, omega, heading: float = 0.0, x_eq: np.ndarray | None = None,
+        extra_damping: np.ndarray | None = None) -> np.ndarray:
     """Motion per unit wave amplitude (n, 6), complex (``Re(xi exp(-i omega t))`` with the
     wave crest at the body's reference point at t = 0) [m/m, rad/m]."""
-    h = transfer(system, omega, x_eq)
+    h = transfer(system, omega, x_eq, extra_damping)
     return np.einsum("nij,nj->ni", h, excitation_at(system, omega, heading))
+
+
+def equivalent_damping(system, omega, spectrum, heading: float = 0.0,
+                       tol: float = 1e-6, max_iter: int = 100) -> np.ndarray:
+    """The quadratic viscous damping linearised for the sea state (6,) [N s/m, N m s/rad]:
+    stochastic linearisation of a Gaussian response, ``B_eq = sqrt(8/pi) sigma_v B_q``
+    with ``sigma_v`` the velocity standard deviation of the linear response with
+    ``B_eq`` itself (fixed-point iteration to ``tol`` relative)."""
+    bq = np.asarray(system.case.body.quadratic_damping, float)
+    w, s = np.asarray(omega, float), np.asarray(spectrum, float)
+    beq = np.zeros(6)
+    if not np.any(bq > 0) or not np.any(s > 0):
+        return beq
+    for _ in range(max_iter):
+        r = rao(system, w, heading, extra_damping=beq)
+        sigma_v = np.sqrt(np.trapezoid((w[:, None] ** 2) * np.abs(r) ** 2 * s[:, None], w,
+                                       axis=0))
+        new = np.sqrt(8.0 / np.pi) * sigma_v * bq
+        if np.all(np.abs(new - beq) <= tol * np.maximum(np.abs(new), 1e-300)):
+            return new
+        beq = 0.5 * (beq + new)  # damped: the iteration can overshoot
+    return beq
 
 
 def response(system, omega, spectrum: np.ndarray, heading: float = 0.0) -> xr.Dataset:
     """RAOs, response spectra ``|RAO|^2 S`` and significant values (4 sigma) of every DOF
-    in a long-crested sea of spectrum ``spectrum`` [m^2 s/rad] on ``omega`` [rad/s]."""
+    in a long-crested sea of spectrum ``spectrum`` [m^2 s/rad] on ``omega`` [rad/s]; the
+    quadratic viscous damping linearised for that sea (:func:`equivalent_damping`; none
+    without a sea)."""
     w = np.asarray(omega, float)
-    r = rao(system, w, heading)
     s = np.asarray(spectrum, float)
+    beq = equivalent_damping(system, w, s, heading)
+    r = rao(system, w, heading, extra_damping=beq)
     resp = np.abs(r) ** 2 * s[:, None]
     m0 = np.trapezoid(resp, w, axis=0)
     m2 = np.trapezoid(resp * w[:, None] ** 2, w, axis=0)
@@ -101,7 +131,10 @@ def response(system, omega, spectrum: np.ndarray, heading: float = 0.0) -> xr.Da
          "significant": (("dof",), 4.0 * np.sqrt(m0), {
              "long_name": "significant double amplitude 4 sigma", "units": "m or rad"}),
          "std": (("dof",), np.sqrt(m0), {"long_name": "standard deviation"}),
-         "zero_crossing_period": (("dof",), tz, {"units": "s"})},
+         "zero_crossing_period": (("dof",), tz, {"units": "s"}),
+         "equivalent_damping": (("dof",), beq, {
+             "long_name": "quadratic damping linearised for the sea state",
+             "units": "N s/m or N m s/rad"})},
         coords={"omega": ("omega", w, {"units": "rad/s"}), "dof": list(DOF6)})
     ds.attrs.update(provenance("rao", system.name, "", heading_rad=float(heading)))
     return ds
