@@ -26,6 +26,7 @@ import numpy as np
 from ..conventions import POSITIONS6, VELOCITIES6
 from ..errors import CaseError
 from ..hydro.transfer import drift_table, excitation_table, kernel, radiation_state_space
+from ..lines.loads6_kernel import loads6
 from ..lines.statics6 import mooring_load6
 from ..model.floating import VesselCase
 from ..physics.wave_loads import drift, excitation
@@ -108,6 +109,19 @@ class VesselSystem(BaseSystem):
                           w.wavenumber, w.direction, w.phase, self._xc,
                           self._table.heading, self.case.body.axisymmetric, ramp)
 
+    def _lines6(self, pos: np.ndarray) -> np.ndarray:
+        """The lines' 6-DOF load (earth axes): compiled for single-segment lines, else
+        (and for a line that cannot be solved, to name it) the reference
+        :func:`moorsim.lines.statics6.mooring_load6`."""
+        ms = self.case.mooring
+        a = ms.arrays()
+        if not a["multi"].any() and ms.turret is None:
+            out = np.empty(6)
+            if loads6(np.asarray(pos, float), a["fair"], a["anchor"], a["L"], a["ea"],
+                      a["w"], a["cb"], out) >= 0:
+                return out
+        return mooring_load6(ms, pos)
+
     def drift_force(self, t: float, x: float, y: float, psi: float) -> np.ndarray:
         """Wave drift (6,) [N, N m] in body axes: the mean drift of every component, or
         Newman's slowly varying drift (``case.drift``); zero without a drift table."""
@@ -129,7 +143,7 @@ class VesselSystem(BaseSystem):
         f[1] += pv["steady_fy"]
         f[5] += pv["steady_mz"]
         if self.case.mooring is not None:
-            f += mooring_load6(self.case.mooring, pos) + self._trim
+            f += self._lines6(pos) + self._trim
         out = f.copy()
         out[0], out[1] = c * f[0] + s * f[1], -s * f[0] + c * f[1]
         out[3], out[4] = c * f[3] + s * f[4], -s * f[3] + c * f[4]

@@ -1,0 +1,54 @@
+"""Compiled 6-DOF fairlead loads of single-segment lines: the hot path of a vessel in
+waves on catenary moorings (the same algebra as :func:`moorsim.lines.statics6.mooring_load6`,
+which stays the reference, names a line that cannot be solved and handles multi-segment
+lines)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from ..physics.catenary_kernel import oriented
+
+
+@njit(cache=True, error_model="numpy")
+def loads6(q, fair, anchor, L, ea, w, cb, out) -> int:
+    """Force [N] and moment [N m] of all lines on the body about its reference point,
+    earth axes, into ``out`` (6,), at state ``q`` = (x, y, z, roll, pitch, yaw) [m, rad];
+    ``fair`` (n, 3) in body axes, ``anchor`` (n, 3) earth. Returns the smallest solver
+    code (< 0: a line failed or its fairlead is below the seabed: use the reference)."""
+    cr, sr = math.cos(q[3]), math.sin(q[3])
+    cp, sp = math.cos(q[4]), math.sin(q[4])
+    cy, sy = math.cos(q[5]), math.sin(q[5])
+    rot = np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                    [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                    [-sp, cp * sr, cp * cr]])
+    for m in range(6):
+        out[m] = 0.0
+    r = np.empty(5)
+    kk = np.empty((2, 2))
+    work = np.empty(6)
+    worst = 1
+    for i in range(L.size):
+        arm = rot @ fair[i]
+        px, py, pz = q[0] + arm[0], q[1] + arm[1], q[2] + arm[2]
+        dx, dy = px - anchor[i, 0], py - anchor[i, 1]
+        xf = math.hypot(dx, dy)
+        zf = pz - anchor[i, 2]
+        if zf < min(cb[i], 0.0) or not (math.isfinite(xf) and math.isfinite(zf)):
+            return -1
+        code = oriented(xf, zf, L[i], ea[i], w[i], cb[i], r, kk, work)
+        if code < 0 or not (math.isfinite(r[0]) and math.isfinite(r[1])):
+            return -1
+        worst = min(worst, code)
+        ux, uy = (dx / xf, dy / xf) if xf > 0 else (1.0, 0.0)
+        f0, f1, f2 = -r[0] * ux, -r[0] * uy, -r[1]
+        out[0] += f0
+        out[1] += f1
+        out[2] += f2
+        out[3] += arm[1] * f2 - arm[2] * f1
+        out[4] += arm[2] * f0 - arm[0] * f2
+        out[5] += arm[0] * f1 - arm[1] * f0
+    return worst
