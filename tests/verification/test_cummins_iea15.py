@@ -63,3 +63,37 @@ def test_the_lines_hold_the_semi_where_it_floats(semi):
     untrimmed = VesselSystem(dataclasses.replace(semi.case, trim=False))
     z = find_equilibria(untrimmed)[0][0][2]
     assert -3.0 < z < -0.3
+
+
+@pytest.mark.parametrize("heading_deg", [15.0, -165.0])
+def test_regular_waves_between_tabulated_headings_match_the_rao(semi, heading_deg):
+    # The excitation of the compiled time-domain kernel and of the frequency domain, at a
+    # relative heading between the database's 10-degree headings (15 deg; and -165, on
+    # the other side of +-180), with the lines' linearised stiffness: heave, roll and
+    # pitch free (surge, sway, yaw held: their mooring periods are ~100 s and undamped),
+    # linear damping about 10 % of critical so the start-up transient of the 20-30 s
+    # heave, roll and pitch modes dies out in the 600 s run; the last 5 periods of the
+    # 10 s wave are fitted. Tolerance 1 % and 2 deg as in issue 11. Measured at both
+    # headings: amplitudes within 0.016 %, phases within 0.051 deg (heave, roll, pitch).
+    from moorsim.analysis.frequency import rao
+    from moorsim.physics.waves import regular
+
+    body = dataclasses.replace(semi.case.body, fixed=(True, True, False, False, False, True),
+                               linear_damping=np.diag([0, 0, 2e6, 2e9, 2e9, 0]))
+    beta = np.radians(heading_deg)
+    waves = regular(2.0, 10.0, beta, 0.0, 200.0, 9.80665, ramp_s=20.0)
+    system = VesselSystem(dataclasses.replace(semi.case, body=body, waves=waves))
+    ds = simulate(system, t_end_s=600.0, output_step_s=0.1)
+    omega = 2 * np.pi / 10.0
+    expected = rao(system, omega, beta)[0]
+    t = ds.time.values
+    last = t >= t[-1] - 50.0
+    basis = np.column_stack([np.cos(omega * t[last]), np.sin(omega * t[last]),
+                             np.ones(last.sum())])
+    for name, k in (("z", 2), ("roll", 3), ("pitch", 4)):
+        c = np.linalg.lstsq(basis, ds[name].values[last], rcond=None)[0]
+        got = (c[0] + 1j * c[1]) / 1.0
+        if abs(expected[k]) < 1e-4 * np.max(np.abs(expected[2:5])):
+            continue  # a DOF the wave does not excite at this heading
+        assert abs(got) == pytest.approx(abs(expected[k]), rel=0.01), name
+        assert abs(np.degrees(np.angle(got / expected[k]))) < 2.0, name

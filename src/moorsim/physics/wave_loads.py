@@ -32,20 +32,27 @@ def _bracket(heading, rel: float):
 
 
 @numba.njit(cache=True)
-def _at_heading(table, j: int, heading, rel: float, axisymmetric: bool):
-    """Component ``j``'s 6 values (the table's dtype) at the relative heading ``rel``:
+def _at_heading(table, j: int, heading, rel: float, axisymmetric: bool, v, brk) -> None:
+    """Component ``j``'s 6 values at the relative heading ``rel`` into ``v``:
     interpolated between the tabulated headings, or, for an axisymmetric body, the one
-    heading turned onto ``rel`` (horizontal force and roll-pitch moment rotated)."""
+    heading turned onto ``rel`` (horizontal force and roll-pitch moment rotated).
+    ``brk`` = (rel, i0, i1, weight) of the last bracket, reused while ``rel`` repeats
+    (every component of a long-crested sea has the same heading)."""
     if axisymmetric or heading.size == 1:
-        v = table[j, 0].copy()
+        for d in range(6):
+            v[d] = table[j, 0, d]
         if axisymmetric:
             turn = rel - heading[0]
             c, s = math.cos(turn), math.sin(turn)
             v[0], v[1] = c * v[0] - s * v[1], s * v[0] + c * v[1]
             v[3], v[4] = c * v[3] - s * v[4], s * v[3] + c * v[4]
-        return v
-    i0, i1, w = _bracket(heading, rel)
-    return (1.0 - w) * table[j, i0] + w * table[j, i1]
+        return
+    if rel != brk[0]:
+        i0, i1, w = _bracket(heading, rel)
+        brk[0], brk[1], brk[2], brk[3] = rel, i0, i1, w
+    i0, i1, w = int(brk[1]), int(brk[2]), brk[3]
+    for d in range(6):
+        v[d] = (1.0 - w) * table[j, i0, d] + w * table[j, i1, d]
 
 
 @numba.njit(cache=True)
@@ -61,8 +68,10 @@ def excitation(t: float, x: float, y: float, psi: float, omega, amp, k, beta, ph
     the excitation of each component at the tabulated ``heading`` values (ascending, in
     [-pi, pi))."""
     out = np.zeros(6)
+    z = np.zeros(6, dtype=table.dtype)
+    brk = np.array([np.nan, 0.0, 0.0, 0.0])
     for j in range(omega.size):
-        z = _at_heading(table, j, heading, beta[j] - psi, axisymmetric)
+        _at_heading(table, j, heading, beta[j] - psi, axisymmetric, z, brk)
         ph = _phase(j, t, x, y, omega, k, beta, phase)
         ca, sa = amp[j] * math.cos(ph), amp[j] * math.sin(ph)
         for d in range(6):
@@ -83,8 +92,10 @@ def drift(t: float, x: float, y: float, psi: float, omega, amp, k, beta, phase, 
     re = np.zeros(6)
     im = np.zeros(6)
     mean = np.zeros(6)
+    v = np.zeros(6, dtype=table.dtype)
+    brk = np.array([np.nan, 0.0, 0.0, 0.0])
     for j in range(omega.size):
-        v = _at_heading(table, j, heading, beta[j] - psi, axisymmetric)
+        _at_heading(table, j, heading, beta[j] - psi, axisymmetric, v, brk)
         a2 = amp[j] * amp[j]
         ph = _phase(j, t, x, y, omega, k, beta, phase)
         for d in range(6):
