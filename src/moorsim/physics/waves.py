@@ -20,8 +20,8 @@ and the peak-shape rule for ``gamma`` when none is given (3.5.5.5), the Ochi-Hub
 two-peak spectrum (3.5.6) and the cos-2s directional spreading (3.5.8.4, normalised on
 ``[-pi, pi]``). The library ``wavespectra`` was looked at (its JONSWAP is scaled
 numerically to ``Hs`` on the given grid and it is built around spectral datasets of
-hindcast models); these closed forms are a few lines each, and the tests check the
-JONSWAP shape against ``wavespectra`` where it is installed.
+hindcast models); these closed forms are a few lines each (tests/unit/test_waves.py
+checks them against the properties DNV-RP-C205 states).
 """
 
 from __future__ import annotations
