@@ -19,7 +19,8 @@ W = np.linspace(0.01, 8.0, 400001)
 @pytest.mark.parametrize("gamma", [1.0, 2.2, 3.3, 5.0, 7.0])
 def test_jonswap_peak_and_significant_height(gamma):
     # DNV-RP-C205 3.5.5.5: the peak at wp; the normalising factor 1 - 0.287 ln(gamma)
-    # keeps Hs within about 1 % for 1 <= gamma <= 7 (measured at most 0.12 % here)
+    # keeps Hs within about 1 % for 1 <= gamma <= 7 (measured: 0.12 % at gamma 3.3, 0.88 %
+    # at gamma 7; the tolerance is the 1 % DNV states)
     s = wv.jonswap(W, 5.2, 10.0, gamma)
     assert W[np.argmax(s)] == pytest.approx(2 * math.pi / 10.0, abs=2e-4)
     assert 4 * math.sqrt(wv.moment(W, s)) == pytest.approx(5.2, rel=0.01)
