@@ -29,7 +29,8 @@ def test_all_bundled_cases_validate():
         if casefile.case_kind(name) == "vessel":  # schema only: no database derived here
             from moorsim.io.registry import schema_of
 
-            assert schema_of("vessel").model_validate(casefile.read_raw(name)).body.mass_kg > 0
+            body = schema_of("vessel").model_validate(casefile.read_raw(name)).body
+            assert (body.mass_kg or body.displaced_volume_m3) > 0
             continue
         if casefile.case_kind(name) == "hydro":
             from moorsim.io.hydro_case import load_spec

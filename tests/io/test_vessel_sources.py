@@ -41,3 +41,18 @@ def test_a_missing_database_is_one_line(tmp_path):
     path.write_text(yaml.safe_dump(CASE))
     with pytest.raises(CaseError, match="hydro.database: .* not found"):
         api.load(str(path))
+
+
+def test_free_floating_mass_from_the_displaced_volume(tmp_path):
+    shutil.copy(DB, tmp_path / "db.nc")
+    doc = {**CASE, "body": {**CASE["body"], "displaced_volume_m3": 235000.0}}
+    del doc["body"]["mass_kg"]
+    path = tmp_path / "case.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    body = api.load(str(path)).case.body
+    rho = float(body.database.attrs["rho"])
+    assert body.mass_kg == pytest.approx(rho * 235000.0, rel=1e-12)
+    both = {**CASE, "body": {**CASE["body"], "displaced_volume_m3": 1.0}}
+    path.write_text(yaml.safe_dump(both))
+    with pytest.raises(CaseError, match="give one of mass_kg, displaced_volume_m3"):
+        api.load(str(path))

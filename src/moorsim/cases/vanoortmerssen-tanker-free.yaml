@@ -20,7 +20,7 @@ hydro:
   kernel_dt_s: 0.2
   state_space_error: 0.05
 body:
-  mass_kg: 2.40875e+8
+  displaced_volume_m3: 235000.0   # free floating: mass = rho V (Table I)
   radii_of_gyration_m: [16.5, 77.5, 77.5]
   hydrostatics:
     roll: 1.3660e+10

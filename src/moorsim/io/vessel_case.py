@@ -102,10 +102,12 @@ def _diag(values: dict[str, float]) -> np.ndarray:
 def body_of(spec: VesselCaseSpec, db: xr.Dataset) -> FloatingBody:
     """The rigid body with its database, hydrostatics and damping."""
     b = spec.body
+    mass = (float(b.mass_kg) if b.mass_kg is not None
+            else float(db.attrs.get("rho", 1025.0)) * b.displaced_volume_m3)
     if b.inertia_kgm2 is not None:
         inertia = np.diag(b.inertia_kgm2)
     else:
-        inertia = np.diag(b.mass_kg * np.asarray(b.radii_of_gyration_m) ** 2)
+        inertia = np.diag(mass * np.asarray(b.radii_of_gyration_m) ** 2)
     c = db.hydrostatic_stiffness.transpose("influenced_dof", "radiating_dof").values.copy()
     for name, v in (b.hydrostatics or {}).items():
         k = DOF_NAMES.index(name)
@@ -115,7 +117,7 @@ def body_of(spec: VesselCaseSpec, db: xr.Dataset) -> FloatingBody:
     for name, v in b.quadratic_damping.items():
         quad[DOF_NAMES.index(name)] = float(v)
     fixed = tuple(d in b.fixed for d in DOF_NAMES)
-    return FloatingBody(spec.name, float(b.mass_kg), inertia, np.asarray(b.cog_m, float),
+    return FloatingBody(spec.name, mass, inertia, np.asarray(b.cog_m, float),
                         db, c, _diag(b.linear_damping), quad, fixed, spec.hydro.axisymmetric)
 
 

@@ -53,7 +53,10 @@ class BodySpec(Strict):
     """The rigid body: mass and inertia about its centre of gravity, the DOFs it moves
     in, and viscous damping added to the radiation damping."""
 
-    mass_kg: Positive = Field(description="mass [kg]")
+    mass_kg: Positive | None = Field(None, description="mass [kg] (or displaced_volume_m3)")
+    displaced_volume_m3: Positive | None = Field(
+        None, description="free floating: the mass is rho times this displaced volume "
+                          "[m^3] (weight equals buoyancy)")
     cog_m: Vector3 = Field([0.0, 0.0, 0.0], description="centre of gravity from the "
                                                           "database's reference point [m]")
     inertia_kgm2: Vector3 | None = Field(None, description="Ixx, Iyy, Izz about the CG "
@@ -77,6 +80,8 @@ class BodySpec(Strict):
     def _inertia(self) -> BodySpec:
         if (self.inertia_kgm2 is None) == (self.radii_of_gyration_m is None):
             raise ValueError("give one of inertia_kgm2, radii_of_gyration_m")
+        if (self.mass_kg is None) == (self.displaced_volume_m3 is None):
+            raise ValueError("give one of mass_kg, displaced_volume_m3")
         return self
 
 
