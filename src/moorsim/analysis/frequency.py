@@ -22,6 +22,7 @@ import xarray as xr
 
 from ..conventions import DOF6
 from ..hydro.transfer import excitation_table, heading_weights, radiation_at
+from ..numerics.jacobian import central_jacobian
 from ..results.provenance import provenance
 from .equilibria import find_equilibria
 
@@ -33,27 +34,26 @@ def linearised(system, x_eq: np.ndarray | None = None) -> tuple[np.ndarray, np.n
         x_eq = find_equilibria(system)[0][0]
     pv = {**system.params(), "wave_scale": 0.0}
     zero = np.zeros(6)
-    scales = system.state_scales()
-    k, b = np.zeros((6, 6)), np.zeros((6, 6))
-    for j in range(6):
-        for out, col in ((k, j), (b, 6 + j)):
-            h = 1e-6 * scales[col]
-            yp, ym = x_eq.copy(), x_eq.copy()
-            yp[col] += h
-            ym[col] -= h
-            out[:, j] = -(system.forces(0.0, yp, pv, zero)
-                          - system.forces(0.0, ym, pv, zero)) / (2.0 * h)
-    return k, b
+
+    def loads(z):
+        y = np.asarray(x_eq, float).copy()
+        y[:12] = z
+        return system.forces(0.0, y, pv, zero)
+
+    jac = -central_jacobian(loads, np.asarray(x_eq, float)[:12],
+                            1e-6 * system.state_scales()[:12])
+    return jac[:, :6], jac[:, 6:]
 
 
 def transfer(system, omega, x_eq: np.ndarray | None = None,
-             extra_damping: np.ndarray | None = None) -> np.ndarray:
+             extra_damping: np.ndarray | None = None, lin=None) -> np.ndarray:
     """The admittance ``H(omega)`` (n, 6, 6): motion per unit force of the free DOFs
     (zero rows and columns for fixed ones); ``extra_damping`` (6,) [N s/m, N m s/rad]:
-    added to the diagonal (the linearised quadratic damping)."""
+    added to the diagonal (the linearised quadratic damping); ``lin``: ``(K, B_lin)`` of
+    :func:`linearised` when already computed."""
     w = np.atleast_1d(np.asarray(omega, float))
     body = system.case.body
-    k, b_lin = linearised(system, x_eq)
+    k, b_lin = linearised(system, x_eq) if lin is None else lin
     if extra_damping is not None:
         b_lin = b_lin + np.diag(extra_damping)
     a, b = radiation_at(body.database, w)
@@ -67,25 +67,43 @@ def transfer(system, omega, x_eq: np.ndarray | None = None,
     return h
 
 
-def excitation_at(system, omega, heading: float) -> np.ndarray:
+def excitation_at(system, omega, heading) -> np.ndarray:
     """The database's excitation (n, 6) at ``omega`` and the body-relative ``heading``
-    [rad] (periodic linear interpolation over the headings)."""
-    table = excitation_table(system.case.body.database, system.case.body.axisymmetric)
-    vals = table.at_frequencies(np.atleast_1d(omega))
-    i0, i1, wt = heading_weights(table.heading, np.array([heading]))
-    return (1.0 - wt[0]) * vals[:, i0[0]] + wt[0] * vals[:, i1[0]]
+    [rad] (one, or one per frequency): periodic linear interpolation over the headings,
+    or, for an axisymmetric body, its one heading turned onto ``heading`` (as the time
+    domain's :mod:`moorsim.physics.wave_loads`)."""
+    body = system.case.body
+    table = excitation_table(body.database, body.axisymmetric)
+    w = np.atleast_1d(np.asarray(omega, float))
+    vals = table.at_frequencies(w)
+    beta = np.broadcast_to(np.asarray(heading, float), w.shape)
+    if body.axisymmetric:
+        return _turned(vals[:, 0], beta - table.heading[0])
+    i0, i1, wt = heading_weights(table.heading, beta)
+    rows = np.arange(w.size)
+    return (1.0 - wt)[:, None] * vals[rows, i0] + wt[:, None] * vals[rows, i1]
+
+
+def _turned(x: np.ndarray, turn: np.ndarray) -> np.ndarray:
+    """Loads (n, 6) of an axisymmetric body turned by ``turn`` (n,) [rad]: the
+    horizontal force and the roll-pitch moment rotate."""
+    c, s = np.cos(turn), np.sin(turn)
+    out = x.copy()
+    for a, b in ((0, 1), (3, 4)):
+        out[:, a], out[:, b] = c * x[:, a] - s * x[:, b], s * x[:, a] + c * x[:, b]
+    return out
 
 
 def rao(system, omega, heading: float = 0.0, x_eq: np.ndarray | None = None,
-        extra_damping: np.ndarray | None = None) -> np.ndarray:
+        extra_damping: np.ndarray | None = None, lin=None) -> np.ndarray:
     """Motion per unit wave amplitude (n, 6), complex (``Re(xi exp(-i omega t))`` with the
     wave crest at the body's reference point at t = 0) [m/m, rad/m]."""
-    h = transfer(system, omega, x_eq, extra_damping)
+    h = transfer(system, omega, x_eq, extra_damping, lin)
     return np.einsum("nij,nj->ni", h, excitation_at(system, omega, heading))
 
 
 def equivalent_damping(system, omega, spectrum, heading: float = 0.0,
-                       tol: float = 1e-6, max_iter: int = 100) -> np.ndarray:
+                       tol: float = 1e-6, max_iter: int = 100, lin=None) -> np.ndarray:
     """The quadratic viscous damping linearised for the sea state (6,) [N s/m, N m s/rad]:
     stochastic linearisation of a Gaussian response, ``B_eq = sqrt(8/pi) sigma_v B_q``
     with ``sigma_v`` the velocity standard deviation of the linear response with
@@ -95,8 +113,10 @@ def equivalent_damping(system, omega, spectrum, heading: float = 0.0,
     beq = np.zeros(6)
     if not np.any(bq > 0) or not np.any(s > 0):
         return beq
+    lin = linearised(system) if lin is None else lin
+    force = excitation_at(system, w, heading)
     for _ in range(max_iter):
-        r = rao(system, w, heading, extra_damping=beq)
+        r = np.einsum("nij,nj->ni", transfer(system, w, extra_damping=beq, lin=lin), force)
         sigma_v = np.sqrt(np.trapezoid((w[:, None] ** 2) * np.abs(r) ** 2 * s[:, None], w,
                                        axis=0))
         new = np.sqrt(8.0 / np.pi) * sigma_v * bq
@@ -113,8 +133,9 @@ def response(system, omega, spectrum: np.ndarray, heading: float = 0.0) -> xr.Da
     without a sea)."""
     w = np.asarray(omega, float)
     s = np.asarray(spectrum, float)
-    beq = equivalent_damping(system, w, s, heading)
-    r = rao(system, w, heading, extra_damping=beq)
+    lin = linearised(system)
+    beq = equivalent_damping(system, w, s, heading, lin=lin)
+    r = rao(system, w, heading, extra_damping=beq, lin=lin)
     resp = np.abs(r) ** 2 * s[:, None]
     m0 = np.trapezoid(resp, w, axis=0)
     m2 = np.trapezoid(resp * w[:, None] ** 2, w, axis=0)
@@ -177,34 +198,18 @@ def component_response(system, x_eq: np.ndarray | None = None) -> np.ndarray:
     if x_eq is None:
         x_eq = find_equilibria(system)[0][0]
     h = transfer(system, w.omega, x_eq)
-    table = excitation_table(system.case.body.database, system.case.body.axisymmetric)
-    vals = table.at_frequencies(w.omega)
-    rel = w.direction - x_eq[5]
-    if system.case.body.axisymmetric:
-        x = _turned(vals[:, 0], rel - table.heading[0])
-    else:
-        i0, i1, wt = heading_weights(table.heading, rel)
-        rows = np.arange(w.size)
-        x = (1 - wt)[:, None] * vals[rows, i0] + wt[:, None] * vals[rows, i1]
-    return np.einsum("nij,nj->ni", h, x) * w.complex_amplitudes(x_eq[0], x_eq[1])[:, None]
+    force = excitation_at(system, w.omega, w.direction - x_eq[5])
+    return np.einsum("nij,nj->ni", h, force) * w.complex_amplitudes(x_eq[0], x_eq[1])[:, None]
 
 
-def _turned(x: np.ndarray, turn: np.ndarray) -> np.ndarray:
-    """Loads (n, 6) of an axisymmetric body turned by ``turn`` (n,) [rad]: the
-    horizontal force and the roll-pitch moment rotate."""
-    c, s = np.cos(turn), np.sin(turn)
-    out = x.copy()
-    for a, b in ((0, 1), (3, 4)):
-        out[:, a], out[:, b] = c * x[:, a] - s * x[:, b], s * x[:, a] + c * x[:, b]
-    return out
-
-
-def linear_spectra(system, omega_bins: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The linear response of the case's own components: standard deviation (6,) of
-    each DOF and its spectral density (6, n_bins) on the Welch frequencies
-    ``omega_bins`` [rad/s] (each component's variance in the bin that holds it)."""
+def linear_spectra(system, omega_bins: np.ndarray,
+                   x_eq: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The linear response of the case's own components about ``x_eq`` (default: the
+    first equilibrium): standard deviation (6,) of each DOF and its spectral density
+    (6, n_bins) on the Welch frequencies ``omega_bins`` [rad/s] (each component's variance
+    in the bin that holds it)."""
     w = system.case.waves
-    var = 0.5 * np.abs(component_response(system)) ** 2  # (n, 6)
+    var = 0.5 * np.abs(component_response(system, x_eq)) ** 2  # (n, 6)
     edges = np.concatenate([[0.0], 0.5 * (omega_bins[1:] + omega_bins[:-1]),
                             [omega_bins[-1] + 0.5 * (omega_bins[-1] - omega_bins[-2])]])
     k = np.clip(np.searchsorted(edges, w.omega) - 1, 0, omega_bins.size - 1)

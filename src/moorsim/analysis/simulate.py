@@ -214,7 +214,7 @@ def simulate(system, t_end_s: float | None = None, initial: InitialCondition | N
                                time_step_s=settings.time_step_s,
                                initial=[float(a) for a in y0]))
     if system.forced():
-        stats = _statistics(system, ds, settings.statistics_skip_s, diverged)
+        stats = _statistics(system, ds, stab, settings.statistics_skip_s, diverged)
         ds = ds.merge(stats)
         ds.attrs.update(stats.attrs)
     else:
@@ -247,7 +247,8 @@ def _verdict(system, t, y, ds, stab, diverged, tscale) -> dict:
     return attrs
 
 
-def _statistics(system, ds: xr.Dataset, skip_s: float, diverged: str) -> xr.Dataset:
+def _statistics(system, ds: xr.Dataset, stab: xr.Dataset, skip_s: float,
+                diverged: str) -> xr.Dataset:
     """A forced run's verdict: the statistics and spectra of its motions, wave
     elevations and line tensions (:mod:`moorsim.analysis.statistics`)."""
     from .statistics import dataset as stats_dataset
@@ -265,18 +266,20 @@ def _statistics(system, ds: xr.Dataset, skip_s: float, diverged: str) -> xr.Data
                                  "verdict_message": diverged or "run too short"})
     out = stats_dataset(t, channels, skip_s)
     if system.has_frequency_domain() and getattr(system.case, "waves", None) is not None:
-        out = _with_linear(system, out)
+        first = np.array([float(stab[n].isel(equilibrium=0)) for n in system.state_names])
+        out = _with_linear(system, out, first)
     out.attrs.update(verdict="diverged" if diverged else "forced response",
                      verdict_message=diverged or "statistics of the forced response")
     return out
 
 
-def _with_linear(system, out: xr.Dataset) -> xr.Dataset:
-    """The frequency-domain response of the same components beside the measured one:
-    ``std_linear`` per motion channel and ``spectrum_linear`` on the Welch grid."""
+def _with_linear(system, out: xr.Dataset, x_eq: np.ndarray) -> xr.Dataset:
+    """The frequency-domain response of the same components about the equilibrium
+    ``x_eq`` beside the measured one: ``std_linear`` per motion channel and
+    ``spectrum_linear`` on the Welch grid."""
     from .frequency import linear_spectra
 
-    std, dens = linear_spectra(system, out.omega_welch.values)
+    std, dens = linear_spectra(system, out.omega_welch.values, x_eq)
     names = list(out.channel.values)
     positions = list(system.positions())
     rows = [positions.index(c) if c in positions else -1 for c in names]

@@ -49,6 +49,20 @@ class WaveComponents:
         eta = np.real(np.exp(-1j * np.outer(t, self.omega)) @ c)
         return eta * self.ramp(t)
 
+    def elevation_along(self, t, x, y, block: int = 2048) -> np.ndarray:
+        """Wave elevation [m] at the moving earth points (x[i], y[i]) at times t[i] [s]
+        (in blocks of ``block`` samples: bounded memory)."""
+        t, x, y = (np.asarray(a, float) for a in (t, x, y))
+        kx, ky = self.wavenumber * np.cos(self.direction), self.wavenumber * np.sin(
+            self.direction)
+        out = np.empty(t.size)
+        for i in range(0, t.size, block):
+            sl = slice(i, i + block)
+            ph = (np.outer(x[sl], kx) + np.outer(y[sl], ky) - np.outer(t[sl], self.omega)
+                  + self.phase)
+            out[sl] = np.cos(ph) @ self.amplitude
+        return out * self.ramp(t)
+
     def hs(self) -> float:
         """Significant height of the components, ``4 sqrt(sum a^2 / 2)`` [m]."""
         return 4.0 * math.sqrt(0.5 * float(np.sum(self.amplitude**2)))

@@ -24,3 +24,15 @@ def finite_difference_jacobian(f, x: np.ndarray, scales: np.ndarray,
     plus = np.repeat(x[:, None], n, axis=1) + np.diag(steps)
     minus = np.repeat(x[:, None], n, axis=1) - np.diag(steps)
     return (f(plus) - f(minus)) / (2.0 * steps)
+
+
+def central_jacobian(f, x: np.ndarray, steps: np.ndarray) -> np.ndarray:
+    """Central-difference ``df/dx`` one variable at a time, steps ``steps`` [units of x],
+    for an ``f`` that takes one point (not a batch of columns)."""
+    x = np.asarray(x, float)
+    cols = []
+    for k in range(x.size):
+        dx = np.zeros(x.size)
+        dx[k] = steps[k]
+        cols.append((np.asarray(f(x + dx)) - np.asarray(f(x - dx))) / (2.0 * steps[k]))
+    return np.column_stack(cols)

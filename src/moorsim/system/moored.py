@@ -31,6 +31,7 @@ import numpy as np
 from ..errors import CaseError
 from ..lines.system import line_loads, line_totals
 from ..model.moored import MooredCase
+from ..numerics.jacobian import central_jacobian
 from .base import BaseSystem, Guess, Output
 
 
@@ -191,13 +192,7 @@ class MooredSystem(BaseSystem):
     def _central(self, x: np.ndarray, p=None) -> np.ndarray:
         """Central differences of the right-hand side, one state at a time (the line
         engine takes one state per call)."""
-        steps = 1e-7 * self.state_scales(p)
-        jac = np.empty((x.size, x.size))
-        for k in range(x.size):
-            dx = np.zeros(x.size)
-            dx[k] = steps[k]
-            jac[:, k] = (self.rhs(0, x + dx, p) - self.rhs(0, x - dx, p)) / (2 * steps[k])
-        return jac
+        return central_jacobian(lambda z: self.rhs(0, z, p), x, 1e-7 * self.state_scales(p))
 
     # -- hooks --------------------------------------------------------------------------
     def time_scale(self, p=None) -> float:

@@ -29,6 +29,7 @@ from ..hydro.transfer import drift_table, excitation_table, kernel, radiation_st
 from ..lines.loads6_kernel import loads6
 from ..lines.statics6 import mooring_load6
 from ..model.floating import VesselCase
+from ..numerics.jacobian import central_jacobian
 from ..physics.wave_loads import drift, excitation
 from .base import BaseSystem, Guess, Output
 
@@ -125,13 +126,18 @@ class VesselSystem(BaseSystem):
     def drift_force(self, t: float, x: float, y: float, psi: float) -> np.ndarray:
         """Wave drift (6,) [N, N m] in body axes: the mean drift of every component, or
         Newman's slowly varying drift (``case.drift``); zero without a drift table."""
-        w = self.case.waves
         if self._xc is None or self._dc is None:
             return np.zeros(6)
+        w = self.case.waves
         ramp = 1.0 if t >= w.ramp_s else float(w.ramp(t))
+        return self._drift(t, x, y, psi, ramp, self.case.drift == "newman")
+
+    def _drift(self, t: float, x: float, y: float, psi: float, ramp: float,
+               newman: bool) -> np.ndarray:
+        w = self.case.waves
         return drift(float(t), float(x), float(y), float(psi), w.omega, w.amplitude,
                      w.wavenumber, w.direction, w.phase, self._dc, self._dheading,
-                     self.case.body.axisymmetric, ramp, self.case.drift == "newman")
+                     self.case.body.axisymmetric, ramp, newman)
 
     def _horizontal(self, pos: np.ndarray, pv) -> np.ndarray:
         """Mooring lines (6-DOF fairlead loads, earth axes, turned into body axes by the
@@ -182,10 +188,7 @@ class VesselSystem(BaseSystem):
 
     def _mean_drift(self, pos: np.ndarray) -> np.ndarray:
         """The mean drift at the heading of ``pos`` (the equilibrium's steady load)."""
-        w = self.case.waves
-        return drift(0.0, float(pos[0]), float(pos[1]), float(pos[5]), w.omega, w.amplitude,
-                     w.wavenumber, w.direction, w.phase, self._dc, self._dheading,
-                     self.case.body.axisymmetric, 1.0, False)
+        return self._drift(0.0, pos[0], pos[1], pos[5], 1.0, False)
 
     # -- the one signature --------------------------------------------------------------
     def rhs(self, t, y, p=None, mu=None):
@@ -218,14 +221,7 @@ class VesselSystem(BaseSystem):
 
     def jacobian(self, x, p=None, method: str = "central") -> np.ndarray:
         """d rhs / d y in calm water by central differences (state-scaled steps)."""
-        x = np.asarray(x, float)
-        steps = 1e-6 * self.state_scales(p)
-        jac = np.empty((x.size, x.size))
-        for k in range(x.size):
-            dx = np.zeros(x.size)
-            dx[k] = steps[k]
-            jac[:, k] = (self.residual(x + dx, p) - self.residual(x - dx, p)) / (2 * steps[k])
-        return jac
+        return central_jacobian(lambda z: self.residual(z, p), x, 1e-6 * self.state_scales(p))
 
     def state_scales(self, p=None) -> np.ndarray:
         """L for horizontal positions, 1 m / 0.1 rad for heave / roll and pitch, velocities
@@ -271,8 +267,8 @@ class VesselSystem(BaseSystem):
         return [Guess(np.zeros(len(self.state_names)))]
 
     def outputs(self, y, p=None) -> dict[str, Output]:
-        """Wave elevation at the reference point's earth position (and at the case's
-        ``wave_point_m``) [m], and the positions over the length scale."""
+        """The horizontal positions over the length scale (the wave elevation, which
+        depends on time, is in :meth:`time_outputs`)."""
         y = np.asarray(y, float)
         out = {"x_L": Output(y[0] / self.length_m, "1", "x over the length scale"),
                "y_L": Output(y[1] / self.length_m, "1", "y over the length scale")}
@@ -284,8 +280,7 @@ class VesselSystem(BaseSystem):
         w = self.case.waves
         if w is None:
             return {}
-        at_body = np.array([w.elevation(ti, yi[0], yi[1])[0] for ti, yi in zip(t, y,
-                                                                                 strict=True)])
+        at_body = w.elevation_along(t, y[:, 0], y[:, 1])
         out = {"wave_elevation": Output(at_body, "m", "wave elevation at the body")}
         if self.case.wave_point_m is not None:
             out["wave_elevation_point"] = Output(w.elevation(t, *self.case.wave_point_m), "m",
