@@ -146,6 +146,7 @@ def run(system, y0: np.ndarray, t_end: float, dt: float, rtol: float, events: li
     key = _key(system, y0, t_end, rtol, (dt, h), case_hash, method)
     saved = _load_checkpoint(checkpoint, key, memory)
     rhs = system.rhs if memory is None else (lambda t, y, mu: system.rhs(t, y, None, mu))
+    stepper = system.stepper(method) if memory is None and method in FIXED else None
     ts, ys, ev_t, ev_kind = saved or ([0.0], [np.asarray(y0, float)], [], [])
     atol = rtol * system.state_scales()
     events = [*events, _blowup(system)]
@@ -156,7 +157,7 @@ def run(system, y0: np.ndarray, t_end: float, dt: float, rtol: float, events: li
         if grid[i1] <= ts[-1]:
             continue  # done before a restart
         sol = integrate(rhs, (grid[i0], grid[i1]), ys[-1], method, grid[i0 + 1:i1 + 1],
-                        rtol, atol, events, step=h, memory=memory)
+                        rtol, atol, events, step=h, memory=memory, stepper=stepper)
         if sol.status == -1 or not sol.finite:
             raise SimulationError(f"integration failed between t = {grid[i0]:.6g} s and "
                                   f"{grid[i1]:.6g} s: {sol.message}; try a smaller rtol or "

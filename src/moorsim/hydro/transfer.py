@@ -32,11 +32,13 @@ MIRROR = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
 class RadiationStateSpace:
     """``z' = A z + B v``, ``mu = C z``: the radiation memory force ``mu`` (6,) [N, N m]
     of the body velocities ``v`` (6,) [m/s, rad/s], every DOF pair's fitted model
-    stacked: ``A`` (n, n) [1/s], ``B`` (n, 6), ``C`` (6, n)."""
+    stacked: ``A`` (n, n) [1/s], ``B`` (n, 6), ``C`` (6, n); ``blocks``: (influenced DOF,
+    radiating DOF, first state, order) of each pair's block on the diagonal of ``A``."""
 
     A: np.ndarray
     B: np.ndarray
     C: np.ndarray
+    blocks: tuple[tuple[int, int, int, int], ...] = ()
 
     @property
     def order(self) -> int:
@@ -58,12 +60,14 @@ def radiation_state_space(ds: xr.Dataset, dofs=None) -> RadiationStateSpace:
     n = sum(b[2] for b in blocks)
     A, B, C = np.zeros((n, n)), np.zeros((n, 6)), np.zeros((6, n))
     at = 0
+    starts = []
     for i, j, m in blocks:
+        starts.append((i, j, at, m))
         A[at:at + m, at:at + m] = a4[i, j, :m, :m]
         B[at:at + m, j] = b3[i, j, :m]
         C[i, at:at + m] = c3[i, j, :m]
         at += m
-    return RadiationStateSpace(A, B, C)
+    return RadiationStateSpace(A, B, C, tuple(starts))
 
 
 def kernel(ds: xr.Dataset, dt: float, t_max: float | None = None) -> np.ndarray:

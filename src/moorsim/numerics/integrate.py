@@ -60,7 +60,7 @@ def check_method(method: str) -> str:
 def integrate(rhs: Callable[[float, np.ndarray], np.ndarray], t_span: tuple[float, float],
               y0, method: str = "DOP853", t_eval=None, rtol: float = 1e-8, atol=1e-10,
               events: Sequence[Callable] | None = None, dense: bool = False,
-              step: float | None = None, memory=None) -> Integration:
+              step: float | None = None, memory=None, stepper=None) -> Integration:
     """Integrate ``dy/dt = rhs(t, y)`` over ``t_span`` [s] from ``y0``.
 
     ``t_eval``: output times (default: the solver's own steps); ``events``: functions
@@ -70,11 +70,12 @@ def integrate(rhs: Callable[[float, np.ndarray], np.ndarray], t_span: tuple[floa
     steps of at most ``step`` [s] that land on every output time, locates events between
     steps by linear interpolation, and with ``memory`` (a
     :class:`moorsim.numerics.memory.Memory`, carried from call to call) passes the
-    convolution force as ``rhs(t, y, mu)``.
+    convolution force as ``rhs(t, y, mu)``. ``stepper(t0, y0, h, n)`` -> states (n, m):
+    a compiled sweep of the same scheme that replaces the Python one (without memory).
     """
     check_method(method)
     if method in FIXED:
-        return _fixed(rhs, t_span, y0, t_eval, events, step, memory, method)
+        return _fixed(rhs, t_span, y0, t_eval, events, step, memory, method, stepper)
     with np.errstate(over="ignore", invalid="ignore"):
         sol = solve_ivp(rhs, t_span, np.asarray(y0, float), method=method, t_eval=t_eval,
                         rtol=rtol, atol=atol, events=events, dense_output=dense)
@@ -83,13 +84,17 @@ def integrate(rhs: Callable[[float, np.ndarray], np.ndarray], t_span: tuple[floa
                        sol.sol if dense else None)
 
 
-def _fixed(rhs, t_span, y0, t_eval, events, step, memory, method) -> Integration:
+def _fixed(rhs, t_span, y0, t_eval, events, step, memory, method, stepper=None
+           ) -> Integration:
     """A fixed-step scheme over the span: in one sweep of equal steps where the output
     times are equally spaced from the start (a multistep scheme then keeps its history),
     else output interval by output interval; events located between steps."""
     from .memory import abm4, rk4
 
     scheme = {"RK4": rk4, "ABM4": abm4}[method]
+    if stepper is not None and memory is None:
+        def scheme(f, t, y, h, n, mem):  # noqa: ARG001 - the compiled sweep
+            return stepper(t, y, h, n)
     if step is None or not step > 0:
         raise CaseError(f"integrator {method}: a step > 0 s is needed (got {step!r})")
     t0, t1 = float(t_span[0]), float(t_span[1])
@@ -118,7 +123,9 @@ def _fixed(rhs, t_span, y0, t_eval, events, step, memory, method) -> Integration
 
 def _collect(times, states, per, y0, t0, events, keep=None) -> Integration:
     """The output states of a fixed-step sweep (every ``per``-th step, or ``keep``),
-    cut at the first terminal event or non-finite state."""
+    cut at the first terminal event or non-finite state. Events are evaluated at the
+    output samples and, where one changes sign between two samples, at every step in
+    between (a sign change that reverts between two output samples is not seen)."""
     events = list(events or [])
     hits = [[] for _ in events]
     g_old = [float(e(t0, np.asarray(y0, float))) for e in events]
@@ -127,21 +134,42 @@ def _collect(times, states, per, y0, t0, events, keep=None) -> Integration:
         mask[keep] = True
     else:
         mask[per - 1::per] = True
+    bad = np.flatnonzero(~np.all(np.isfinite(states), axis=1))
+    good = bad[0] if bad.size else times.size  # steps before the first non-finite one
     status, message, end = 0, "fixed-step run finished", times.size
-    prev = t0
-    for k in range(times.size):
-        finite = bool(np.all(np.isfinite(states[k])))
-        stop = finite and _events(events, g_old, hits, prev, times[k], states[k])
-        prev = times[k]
-        if stop or not finite:
-            status = 1 if stop else -1
-            message = "a terminal event" if stop else "non-finite state"
-            end = k + 1
-            mask[k] = True
-            break
+    stop_at = _scan_events(events, g_old, hits, times, states, mask, good, t0)
+    if stop_at is not None:
+        status, message, end = 1, "a terminal event", stop_at + 1
+        mask[stop_at] = True
+    elif bad.size:
+        status, message, end = -1, "non-finite state", good + 1
+        mask[good] = True
     mask[end:] = False
     return Integration(times[mask], states[mask], [np.array(h_) for h_ in hits], status,
                        message)
+
+
+def _scan_events(events, g_old, hits, times, states, mask, good, t0) -> int | None:
+    """Walk the output samples among the first ``good`` steps; refine to the steps of an
+    interval over which an event changes sign. Returns the step of a terminal event."""
+    if not events or good == 0:
+        return None
+    samples = np.flatnonzero(mask[:good])
+    if samples.size == 0 or samples[-1] != good - 1:
+        samples = np.append(samples, good - 1)
+    prev, t_prev = -1, t0
+    for k in samples:
+        g = [float(e(times[k], states[k])) for e in events]
+        if any(np.sign(a) != np.sign(b) and b != 0.0 for a, b in zip(g, g_old,
+                                                                       strict=True)):
+            for j in range(prev + 1, k + 1):
+                if _events(events, g_old, hits, t_prev, times[j], states[j]):
+                    return j
+                t_prev = times[j]
+        else:
+            g_old[:] = g
+        prev, t_prev = k, times[k]
+    return None
 
 
 def _events(events, g_old, hits, ta, tb, yb) -> bool:

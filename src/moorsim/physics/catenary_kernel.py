@@ -209,8 +209,16 @@ def _stiffness(work, k):
 
 
 @njit(cache=True, error_model="numpy")
-def _solve_mode(mode, xf, zf, L, ea, w, cb, work):
+def _solve_mode(mode, xf, zf, L, ea, w, cb, work, hf0=0.0, vf0=0.0):
+    """(HF, VF, converged) of the profile ``mode``: Newton from ``(hf0, vf0)`` when
+    ``hf0 > 0`` (a warm start, e.g. the previous time step's solution), else or if that
+    fails from the Peyrot-Goulois guess, then bracketing."""
     scale = max(L, xf, abs(zf))
+    if hf0 > 0.0:
+        vf = min(max(vf0, 1e-6 * w * L), w * L) if mode == 2 else vf0
+        hf, vf, ok = _newton(mode, hf0, vf, xf, zf, L, ea, w, cb, scale, work)
+        if ok:
+            return hf, vf, ok
     hf, vf = _guess(xf, zf, L, w)
     if mode == 2:
         vf = min(max(vf, 1e-6 * w * L), w * L)
@@ -338,8 +346,9 @@ def _vertical(zf, L, ea, w, cb, res, k):
 
 
 @njit(cache=True, error_model="numpy")
-def solve_line(xf, zf, L, ea, w, cb, res, k, work):
-    """Solve one line; res = (HF, VF, HA, VA, LBot), k = 2x2 fairlead stiffness.
+def solve_line(xf, zf, L, ea, w, cb, res, k, work, hf0=0.0, vf0=0.0):
+    """Solve one line; res = (HF, VF, HA, VA, LBot), k = 2x2 fairlead stiffness;
+    ``(hf0, vf0)``: a warm start of the Newton solve (``hf0 <= 0``: none).
 
     Returns the profile code, or -2 when no method converged. A fairlead below the
     anchor (``zf < 0``) needs ``cb < 0`` (the anchor off the seabed).
@@ -382,7 +391,7 @@ def solve_line(xf, zf, L, ea, w, cb, res, k, work):
             hc = w * (L * L - zs * zs) / (2.0 * zs)  # HF at which the anchor just lifts
             xc = hc / w * math.asinh(w * L / hc) + hc * L / ea
             mode = 1 if xf >= xc else 2
-    hf, vf, ok = _solve_mode(mode, xf, zf, L, ea, w, cb, work)
+    hf, vf, ok = _solve_mode(mode, xf, zf, L, ea, w, cb, work, hf0, vf0)
     if not ok:
         return -2
     _stiffness(work, k)
@@ -402,12 +411,12 @@ def solve_line(xf, zf, L, ea, w, cb, res, k, work):
 
 
 @njit(cache=True, error_model="numpy")
-def oriented(xf, zf, L, ea, w, cb, r, kk, work):
+def oriented(xf, zf, L, ea, w, cb, r, kk, work, hf0=0.0, vf0=0.0):
     """Solve one line. The closure equations hold for fairleads below the anchor too;
     only a vertical line below its anchor is solved with the ends swapped (the fairlead
-    becomes the lower end, ``cb`` its height) and mapped back."""
+    becomes the lower end, ``cb`` its height) and mapped back (without a warm start)."""
     if zf >= 0.0 or xf > 0.0:
-        return solve_line(xf, zf, L, ea, w, cb, r, kk, work)
+        return solve_line(xf, zf, L, ea, w, cb, r, kk, work, hf0, vf0)
     low = -(-cb + zf) if cb < 0.0 else cb
     code = solve_line(xf, -zf, L, ea, w, low, r, kk, work)
     r[0], r[1], r[2], r[3] = r[2], -r[3], r[0], -r[1]

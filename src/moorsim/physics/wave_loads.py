@@ -32,27 +32,39 @@ def _bracket(heading, rel: float):
 
 
 @numba.njit(cache=True)
+def _weights(heading, rel: float, axisymmetric: bool):
+    """(i0, i1, weight, cos turn, sin turn) for the relative heading ``rel``: the
+    bracketing tabulated headings, or for an axisymmetric body the one heading and the
+    turn onto ``rel`` (horizontal force and roll-pitch moment rotated)."""
+    if axisymmetric or heading.size == 1:
+        turn = rel - heading[0] if axisymmetric else 0.0
+        return 0, 0, 0.0, math.cos(turn), math.sin(turn)
+    i0, i1, w = _bracket(heading, rel)
+    return i0, i1, w, 1.0, 0.0
+
+
+@numba.njit(cache=True)
+def _turn(v, c: float, s: float) -> None:
+    """Rotate the horizontal force and the roll-pitch moment of ``v`` by (c, s)."""
+    v[0], v[1] = c * v[0] - s * v[1], s * v[0] + c * v[1]
+    v[3], v[4] = c * v[3] - s * v[4], s * v[3] + c * v[4]
+
+
+@numba.njit(cache=True)
 def _at_heading(table, j: int, heading, rel: float, axisymmetric: bool, v, brk) -> None:
     """Component ``j``'s 6 values at the relative heading ``rel`` into ``v``:
     interpolated between the tabulated headings, or, for an axisymmetric body, the one
-    heading turned onto ``rel`` (horizontal force and roll-pitch moment rotated).
-    ``brk`` = (rel, i0, i1, weight) of the last bracket, reused while ``rel`` repeats
-    (every component of a long-crested sea has the same heading)."""
-    if axisymmetric or heading.size == 1:
-        for d in range(6):
-            v[d] = table[j, 0, d]
-        if axisymmetric:
-            turn = rel - heading[0]
-            c, s = math.cos(turn), math.sin(turn)
-            v[0], v[1] = c * v[0] - s * v[1], s * v[0] + c * v[1]
-            v[3], v[4] = c * v[3] - s * v[4], s * v[3] + c * v[4]
-        return
+    heading turned onto ``rel``. ``brk`` = (rel, i0, i1, weight, cos, sin) of the last
+    bracket, reused while ``rel`` repeats (every component of a long-crested sea has the
+    same heading)."""
     if rel != brk[0]:
-        i0, i1, w = _bracket(heading, rel)
-        brk[0], brk[1], brk[2], brk[3] = rel, i0, i1, w
+        i0, i1, w, c, s = _weights(heading, rel, axisymmetric)
+        brk[0], brk[1], brk[2], brk[3], brk[4], brk[5] = rel, i0, i1, w, c, s
     i0, i1, w = int(brk[1]), int(brk[2]), brk[3]
     for d in range(6):
         v[d] = (1.0 - w) * table[j, i0, d] + w * table[j, i1, d]
+    if axisymmetric:
+        _turn(v, brk[4], brk[5])
 
 
 @numba.njit(cache=True)
@@ -66,16 +78,29 @@ def excitation(t: float, x: float, y: float, psi: float, omega, amp, k, beta, ph
                table, heading, axisymmetric: bool, ramp: float) -> np.ndarray:
     """The wave force (6,) [N, N m] in body axes; ``table`` (n, n_heading, 6) complex is
     the excitation of each component at the tabulated ``heading`` values (ascending, in
-    [-pi, pi))."""
+    [-pi, pi)). The heading weights and the direction's cosines are computed once per
+    distinct direction (once in a long-crested sea)."""
     out = np.zeros(6)
-    z = np.zeros(6, dtype=table.dtype)
-    brk = np.array([np.nan, 0.0, 0.0, 0.0])
+    turned = np.zeros(6)
+    last = np.nan
+    i0, i1, w, ct, st, cb, sb = 0, 0, 0.0, 1.0, 0.0, 1.0, 0.0
     for j in range(omega.size):
-        _at_heading(table, j, heading, beta[j] - psi, axisymmetric, z, brk)
-        ph = _phase(j, t, x, y, omega, k, beta, phase)
+        if beta[j] != last:
+            last = beta[j]
+            i0, i1, w, ct, st = _weights(heading, beta[j] - psi, axisymmetric)
+            cb, sb = math.cos(beta[j]), math.sin(beta[j])
+        ph = phase[j] + k[j] * (x * cb + y * sb) - omega[j] * t
         ca, sa = amp[j] * math.cos(ph), amp[j] * math.sin(ph)
+        target = turned if axisymmetric else out
         for d in range(6):
-            out[d] += z[d].real * ca - z[d].imag * sa
+            z0, z1 = table[j, i0, d], table[j, i1, d]
+            target[d] += (((1.0 - w) * z0.real + w * z1.real) * ca
+                          - ((1.0 - w) * z0.imag + w * z1.imag) * sa)
+        if axisymmetric:  # every component turned by its own heading
+            _turn(turned, ct, st)
+            for d in range(6):
+                out[d] += turned[d]
+                turned[d] = 0.0
     return out * ramp
 
 
@@ -93,17 +118,19 @@ def drift(t: float, x: float, y: float, psi: float, omega, amp, k, beta, phase, 
     im = np.zeros(6)
     mean = np.zeros(6)
     v = np.zeros(6, dtype=table.dtype)
-    brk = np.array([np.nan, 0.0, 0.0, 0.0])
+    brk = np.array([np.nan, 0.0, 0.0, 0.0, 1.0, 0.0])
     for j in range(omega.size):
         _at_heading(table, j, heading, beta[j] - psi, axisymmetric, v, brk)
         a2 = amp[j] * amp[j]
-        ph = _phase(j, t, x, y, omega, k, beta, phase)
         for d in range(6):
             mean[d] += a2 * v[d]
-            if newman:
-                r = amp[j] * math.sqrt(abs(v[d]))
-                re[d] += r * math.cos(ph)
-                im[d] += r * math.sin(ph)
+        if newman:
+            ph = _phase(j, t, x, y, omega, k, beta, phase)
+            c, s = amp[j] * math.cos(ph), amp[j] * math.sin(ph)
+            for d in range(6):
+                r = math.sqrt(abs(v[d]))
+                re[d] += r * c
+                im[d] += r * s
     for d in range(6):
         if newman:
             sign = 1.0 if mean[d] >= 0.0 else -1.0

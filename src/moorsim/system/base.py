@@ -217,6 +217,12 @@ class BaseSystem:
         """Default integration method (a name of :data:`moorsim.numerics.integrate.METHODS`)."""
         return "DOP853"
 
+    def stepper(self, method: str):
+        """A compiled fixed-step sweep ``step(t0, y0, h, n) -> states (n, m)`` of
+        :meth:`rhs` for ``method`` (one of ``FIXED``), or None (default: the Python
+        scheme calls :meth:`rhs`)."""
+        return None
+
     def equilibrium_guesses(self, p=None) -> list[Guess]:
         """Starting points of the equilibria (default: the origin at rest)."""
         return [Guess(np.zeros(len(self.state_names)))]

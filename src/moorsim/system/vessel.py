@@ -32,6 +32,7 @@ from ..model.floating import VesselCase
 from ..numerics.jacobian import central_jacobian
 from ..physics.wave_loads import drift, excitation
 from .base import BaseSystem, Guess, Output
+from .vessel_kernel import DRIFT_MODES, Model, compiled_rk4, modal_radiation
 
 
 class VesselSystem(BaseSystem):
@@ -249,6 +250,62 @@ class VesselSystem(BaseSystem):
     def output_step(self, p=None) -> float:
         """0.1 s."""
         return 0.1
+
+    def stepper(self, method: str):
+        """A compiled fixed-step sweep ``step(t0, y0, h, n) -> states (n, m)`` of this
+        system for ``method``, or None where only the reference :meth:`rhs` covers the
+        case (see :mod:`moorsim.system.vessel_kernel`)."""
+        if method != "RK4" or not self._compiled_covers():
+            return None
+        model = self._compiled_model()
+        if model is None:
+            return None
+        return lambda t0, y0, h, n: compiled_rk4(model, self.rhs, t0, y0, h, n)
+
+    def _compiled_covers(self) -> bool:
+        case = self.case
+        ms = case.mooring
+        lines_ok = ms is None or (ms.turret is None and not ms.arrays()["multi"].any())
+        wind_off = case.wind_model is None or (case.wind_speed_mps == 0.0
+                                               and case.gusts is None)
+        return (self._ss is not None and case.hull_loads is None and wind_off
+                and case.gusts is None and lines_ok and case.drift in DRIFT_MODES)
+
+    def _compiled_model(self) -> Model | None:
+        """The arrays of :class:`moorsim.system.vessel_kernel.Model` for this case (None:
+        the radiation has no well-conditioned modal form)."""
+        case, pv = self.case, self.params()
+        modal = modal_radiation(self._ss)
+        if modal is None:
+            return None
+        steady = self._trim.copy()
+        steady[[0, 1, 5]] += [pv["steady_fx"], pv["steady_fy"], pv["steady_mz"]]
+        a = case.mooring.arrays() if case.mooring is not None else None
+        w, n = case.waves, 0 if self._xc is None else case.waves.omega.size
+        empty3 = np.zeros((n, 1, 6))
+        return Model(
+            minv=self._minv, free=self._free.astype(np.int64), hydrostatics=self._c,
+            damp_lin=self._bl, damp_quad=self._bq, mass=float(case.body.mass_kg),
+            k_moor=np.asarray(case.mooring_stiffness, float), steady=steady,
+            fair=a["fair"] if a else np.zeros((0, 3)),
+            anchor=a["anchor"] if a else np.zeros((0, 3)),
+            length=a["L"] if a else np.zeros(0), ea=a["ea"] if a else np.zeros(0),
+            weight=a["w"] if a else np.zeros(0), cb=a["cb"] if a else np.zeros(0),
+            guess=np.zeros((a["L"].size if a else 0, 2)),
+            **modal,
+            omega=w.omega if n else np.zeros(0), amp=w.amplitude if n else np.zeros(0),
+            wavenumber=w.wavenumber if n else np.zeros(0),
+            direction=w.direction if n else np.zeros(0),
+            phase=w.phase if n else np.zeros(0),
+            xtab=self._xc if n else empty3.astype(complex),
+            heading=self._table.heading if n else np.zeros(1),
+            dtab=self._dc if self._dc is not None else empty3,
+            dheading=self._dheading if self._dc is not None else np.zeros(1),
+            axisymmetric=bool(case.body.axisymmetric),
+            drift_mode=DRIFT_MODES[case.drift] if self._dc is not None else 0,
+            ramp_s=float(w.ramp_s) if n else 0.0, wave_scale=float(pv["wave_scale"]),
+            current_speed=float(pv["current_speed"]),
+            current_direction=float(pv["current_direction"]))
 
     def integrator(self) -> str:
         """The case's integrator (fixed-step RK4 by default; the convolution needs it)."""
