@@ -354,18 +354,17 @@ def _warn_output_step(stab: xr.Dataset, dt: float) -> None:
 
 def _dataset(system, t, y, ev_t, ev_kind, tscale, stab) -> xr.Dataset:
     """States and outputs against time, events, and the equilibria for reference."""
-    ds = xr.Dataset(coords={"time": ("time", t, {"units": "s", "long_name": "time"}),
-                            **system.output_coords()})
-    ds = ds.assign_coords(time_nd=("time", t / tscale, {
-        "units": "1", "long_name": "time over the time scale"}))
     units = system.state_units()
-    for i, name in enumerate(system.state_names):
-        ds[name] = xr.DataArray(y[:, i], dims="time",
-                                attrs={"units": units[name][0], "long_name": units[name][1]})
+    data = {name: ("time", y[:, i], {"units": units[name][0], "long_name": units[name][1]})
+            for i, name in enumerate(system.state_names)}
     for name, out in {**system.outputs(y.T), **system.time_outputs(t, y)}.items():
         dims = ("time",) if out.dim is None else (out.dim, "time")
-        ds[name] = xr.DataArray(np.asarray(out.values), dims=dims,
-                                attrs={"units": out.units, "long_name": out.long_name})
+        data[name] = (dims, np.asarray(out.values), {"units": out.units,
+                                                     "long_name": out.long_name})
+    ds = xr.Dataset(data, coords={"time": ("time", t, {"units": "s", "long_name": "time"}),
+                                  **system.output_coords()})  # one build: O(n) not O(n^2)
+    ds = ds.assign_coords(time_nd=("time", t / tscale, {
+        "units": "1", "long_name": "time over the time scale"}))
     ds["event_time"] = xr.DataArray(np.asarray(ev_t, float), dims="event",
                                     attrs={"units": "s", "long_name": "event time"})
     ds["event_kind"] = xr.DataArray(np.asarray(ev_kind, dtype=object), dims="event",

@@ -80,8 +80,9 @@ def dataset(t: np.ndarray, channels: dict[str, np.ndarray], skip_s: float = 0.0,
     keep = t >= t[0] + skip_s
     tt = t[keep]
     names = list(channels)
-    table = np.array([[channel(tt, channels[c][keep])[s] for s in STATISTICS]
-                      for c in names]).reshape(len(names), len(STATISTICS))
+    rows = [channel(tt, channels[c][keep]) for c in names]
+    table = np.array([[row[s] for s in STATISTICS] for row in rows]).reshape(
+        len(names), len(STATISTICS))
     spectra = [welch(tt, channels[c][keep], segments) for c in names]
     omega = spectra[0][0] if spectra else np.zeros(0)
     ds = xr.Dataset(

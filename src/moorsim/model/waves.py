@@ -45,9 +45,7 @@ class WaveComponents:
     def elevation(self, t, x: float = 0.0, y: float = 0.0) -> np.ndarray:
         """Wave elevation [m] at earth (x, y) at times ``t`` [s]."""
         t = np.atleast_1d(np.asarray(t, float))
-        c = self.complex_amplitudes(x, y)
-        eta = np.real(np.exp(-1j * np.outer(t, self.omega)) @ c)
-        return eta * self.ramp(t)
+        return self.elevation_along(t, np.full(t.shape, float(x)), np.full(t.shape, float(y)))
 
     def elevation_along(self, t, x, y, block: int = 2048) -> np.ndarray:
         """Wave elevation [m] at the moving earth points (x[i], y[i]) at times t[i] [s]

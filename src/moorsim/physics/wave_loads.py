@@ -16,6 +16,8 @@ import math
 import numba
 import numpy as np
 
+from ..numerics.trig import sincos_into
+
 
 @numba.njit(cache=True)
 def _bracket(heading, rel: float):
@@ -138,3 +140,78 @@ def drift(t: float, x: float, y: float, psi: float, omega, amp, k, beta, phase, 
         else:
             out[d] = mean[d]
     return out * ramp * ramp
+
+
+# -- long-crested seas: every component at one heading ------------------------------------
+@numba.njit(cache=True)
+def phases_into(t: float, x: float, y: float, beta: float, omega, k, phase, ph, c, s) -> None:
+    """Phases (into ``ph``) and their cosines and sines (``c``, ``s``) of components all
+    travelling towards ``beta`` [rad], at time ``t`` [s] at earth (x, y) [m]."""
+    xi = x * math.cos(beta) + y * math.sin(beta)
+    for j in range(omega.size):
+        ph[j] = phase[j] + k[j] * xi - omega[j] * t
+    sincos_into(ph, c, s)
+
+
+@numba.njit(cache=True, fastmath={"reassoc", "contract"})
+def _heading_sum(re, im, i: int, c, s, out) -> None:
+    """``out[d] = sum_j re[i, d, j] c_j - im[i, d, j] s_j`` (a vectorised reduction)."""
+    for d in range(6):
+        acc = 0.0
+        for j in range(c.size):
+            acc += re[i, d, j] * c[j] - im[i, d, j] * s[j]
+        out[d] = acc
+
+
+@numba.njit(cache=True)
+def excitation_long_crested(rel: float, re, im, heading, axisymmetric: bool, c, s,
+                            ramp: float) -> np.ndarray:
+    """The first-order wave force (6,) [N, N m] of a long-crested sea at the relative
+    heading ``rel`` [rad]: ``re``, ``im`` (n_heading, 6, n) the excitation times the
+    amplitude of each component, ``c``, ``s`` the cosines and sines of the phases
+    (:func:`phases_into`); the same sum as :func:`excitation`, in another order."""
+    i0, i1, w, ct, st = _weights(heading, rel, axisymmetric)
+    a = np.empty(6)
+    b = np.empty(6)
+    _heading_sum(re, im, i0, c, s, a)
+    _heading_sum(re, im, i1, c, s, b)
+    out = np.empty(6)
+    for d in range(6):
+        out[d] = ((1.0 - w) * a[d] + w * b[d]) * ramp
+    if axisymmetric:
+        _turn(out, ct, st)
+    return out
+
+
+@numba.njit(cache=True)
+def drift_long_crested(rel: float, mean_table, table, heading, axisymmetric: bool, amp, c,
+                       s, ramp: float, newman: bool) -> np.ndarray:
+    """The wave drift (6,) of a long-crested sea as :func:`drift`: ``mean_table``
+    (n_heading, 6) holds ``sum_j a_j^2 T_j`` at each tabulated heading, ``table``
+    (n_heading, 6, n) the coefficients ``T_j`` (Newman only), ``c``, ``s`` the phases'
+    cosines and sines."""
+    i0, i1, w, ct, st = _weights(heading, rel, axisymmetric)
+    mean = np.empty(6)
+    for d in range(6):
+        mean[d] = (1.0 - w) * mean_table[i0, d] + w * mean_table[i1, d]
+    if axisymmetric:
+        _turn(mean, ct, st)
+    if not newman:
+        return mean * ramp * ramp
+    re = np.zeros(6)
+    im = np.zeros(6)
+    v = np.empty(6)
+    for j in range(amp.size):
+        for d in range(6):
+            v[d] = (1.0 - w) * table[i0, d, j] + w * table[i1, d, j]
+        if axisymmetric:
+            _turn(v, ct, st)
+        for d in range(6):
+            r = amp[j] * math.sqrt(abs(v[d]))
+            re[d] += r * c[j]
+            im[d] += r * s[j]
+    out = np.empty(6)
+    for d in range(6):
+        sign = 1.0 if mean[d] >= 0.0 else -1.0
+        out[d] = sign * (re[d] * re[d] + im[d] * im[d]) * ramp * ramp
+    return out

@@ -32,7 +32,13 @@ from ..model.floating import VesselCase
 from ..numerics.jacobian import central_jacobian
 from ..physics.wave_loads import drift, excitation
 from .base import BaseSystem, Guess, Output
-from .vessel_kernel import DRIFT_MODES, Model, compiled_rk4, modal_radiation
+from .vessel_kernel import (
+    DRIFT_MODES,
+    Model,
+    compiled_rk4,
+    long_crested_tables,
+    modal_radiation,
+)
 
 
 class VesselSystem(BaseSystem):
@@ -304,6 +310,11 @@ class VesselSystem(BaseSystem):
             axisymmetric=bool(case.body.axisymmetric),
             drift_mode=DRIFT_MODES[case.drift] if self._dc is not None else 0,
             ramp_s=float(w.ramp_s) if n else 0.0, wave_scale=float(pv["wave_scale"]),
+            **long_crested_tables(w.omega if n else np.zeros(0),
+                                  w.amplitude if n else np.zeros(0),
+                                  w.direction if n else np.zeros(0),
+                                  self._xc if n else empty3.astype(complex),
+                                  self._dc if self._dc is not None else empty3),
             current_speed=float(pv["current_speed"]),
             current_direction=float(pv["current_direction"]))
 

@@ -23,7 +23,14 @@ import numba
 import numpy as np
 
 from ..lines.loads6_kernel import loads6_warm
-from ..physics.wave_loads import drift, excitation
+from ..numerics.trig import LIMIT
+from ..physics.wave_loads import (
+    drift,
+    drift_long_crested,
+    excitation,
+    excitation_long_crested,
+    phases_into,
+)
 
 DRIFT_MODES = {"none": 0, "mean": 1, "newman": 2}
 
@@ -67,6 +74,15 @@ class Model(NamedTuple):
     drift_mode: int          # 0 none, 1 mean, 2 newman
     ramp_s: float
     wave_scale: float
+    omega_max: float         # [rad/s] the fastest component
+    long_crested: bool       # every component at one direction: the sums below
+    xre: np.ndarray          # (nh, 6, n) Re of amplitude x excitation (long-crested)
+    xim: np.ndarray          # (nh, 6, n) Im
+    dmean: np.ndarray        # (nhd, 6) sum_j a_j^2 T_j at each drift heading
+    dtab_t: np.ndarray       # (nhd, 6, n) T_j (Newman, long-crested)
+    ph: np.ndarray           # (n,) scratch: phases
+    cw: np.ndarray           # (n,) scratch: their cosines
+    sw: np.ndarray           # (n,) scratch: their sines
     current_speed: float     # [m/s]
     current_direction: float  # [rad]
 
@@ -152,17 +168,7 @@ def rhs(t: float, y: np.ndarray, dy: np.ndarray, m: Model) -> int:
     f[1] -= m.mass * y[6] * y[11]
     code = _earth_loads(m, y[:6], f, lines)
     if m.omega.size and m.wave_scale != 0.0:
-        ramp = _ramp(t, m.ramp_s)
-        wf = excitation(t, y[0], y[1], y[5], m.omega, m.amp, m.wavenumber, m.direction,
-                        m.phase, m.xtab, m.heading, m.axisymmetric, ramp)
-        for a in range(6):
-            f[a] += m.wave_scale * wf[a]
-        if m.drift_mode > 0:
-            df = drift(t, y[0], y[1], y[5], m.omega, m.amp, m.wavenumber, m.direction,
-                       m.phase, m.dtab, m.dheading, m.axisymmetric, ramp,
-                       m.drift_mode == 2)
-            for a in range(6):
-                f[a] += df[a]
+        _waves(m, t, y, f)
     _kinematics(m, y, dy)
     for a in range(6):
         dy[6 + a] = 0.0
@@ -172,6 +178,31 @@ def rhs(t: float, y: np.ndarray, dy: np.ndarray, m: Model) -> int:
             acc += m.minv[ii, jj] * f[m.free[jj]]
         dy[6 + m.free[ii]] = acc
     return code
+
+
+@numba.njit(cache=True)
+def _waves(m: Model, t: float, y: np.ndarray, f: np.ndarray) -> None:
+    """Wave excitation and drift added to ``f``: the long-crested sums (one set of
+    phases for both) while the phases stay in the exact range of the vector sine, else
+    the component-by-component reference kernels."""
+    ramp = _ramp(t, m.ramp_s)
+    if m.long_crested and m.omega_max * abs(t) < 0.5 * LIMIT:
+        phases_into(t, y[0], y[1], m.direction[0], m.omega, m.wavenumber, m.phase, m.ph,
+                    m.cw, m.sw)
+        rel = m.direction[0] - y[5]
+        wf = excitation_long_crested(rel, m.xre, m.xim, m.heading, m.axisymmetric, m.cw,
+                                     m.sw, ramp)
+        df = (drift_long_crested(rel, m.dmean, m.dtab_t, m.dheading, m.axisymmetric,
+                                 m.amp, m.cw, m.sw, ramp, m.drift_mode == 2)
+              if m.drift_mode > 0 else np.zeros(6))
+    else:
+        wf = excitation(t, y[0], y[1], y[5], m.omega, m.amp, m.wavenumber, m.direction,
+                        m.phase, m.xtab, m.heading, m.axisymmetric, ramp)
+        df = (drift(t, y[0], y[1], y[5], m.omega, m.amp, m.wavenumber, m.direction,
+                    m.phase, m.dtab, m.dheading, m.axisymmetric, ramp, m.drift_mode == 2)
+              if m.drift_mode > 0 else np.zeros(6))
+    for a in range(6):
+        f[a] += m.wave_scale * wf[a] + df[a]
 
 
 @numba.njit(cache=True)
@@ -249,6 +280,21 @@ def compiled_rk4(model: Model, reference, t0: float, y0: np.ndarray, h: float,
         return out
     out[done:] = rk4(reference, t0 + done * h, start, h, n_steps - done)
     return out
+
+
+def long_crested_tables(omega, amp, direction, xtab, dtab) -> dict:
+    """The :class:`Model` fields of the long-crested sums (empty where the components
+    do not all travel one way): ``xtab`` (n, nh, 6) excitation and ``dtab`` (n, nhd, 6)
+    mean drift per component."""
+    n = omega.size
+    lc = bool(n) and bool(np.all(direction == direction[0]))
+    x = np.transpose(xtab * amp[:, None, None], (1, 2, 0)) if lc else np.zeros((1, 6, 0))
+    d = np.transpose(dtab, (1, 2, 0)) if lc else np.zeros((1, 6, 0))
+    return {"omega_max": float(np.max(omega)) if n else 0.0, "long_crested": lc,
+            "xre": np.ascontiguousarray(x.real), "xim": np.ascontiguousarray(x.imag),
+            "dmean": np.ascontiguousarray(d @ amp**2) if lc else np.zeros((1, 6)),
+            "dtab_t": np.ascontiguousarray(d), "ph": np.zeros(n), "cw": np.zeros(n),
+            "sw": np.zeros(n)}
 
 
 def modal_radiation(ss) -> dict[str, np.ndarray] | None:
