@@ -232,8 +232,9 @@ def test_round_trip_synthetic(tmp_path, ulen, column):
 
 @needs_iea
 def test_round_trip_iea(tmp_path, iea):
+    # the first-order files (write_wamit does not write the .12d's qtf and drift_force)
     back = read_wamit(write_wamit(iea, tmp_path / "iea", ulen=2.5))
-    _assert_same(back, iea, rtol=1e-8)
+    _assert_same(back, iea.drop_vars(["qtf", "drift_force"], errors="ignore"), rtol=1e-8)
 
 
 def test_seven_digit_tab_separated_files_read_to_1e6(tmp_path):

@@ -36,3 +36,25 @@ def test_a_full_circle_is_kept_as_given():
     values = np.random.default_rng(1).normal(size=(2, beta.size, 6)) + 0j
     b, v = _full_circle(beta, values, MIRROR)
     assert np.allclose(b, beta) and np.allclose(v, values)
+
+
+def test_drift_table_leaves_out_headings_and_dofs_without_data():
+    # a far-field drift (NaN heave, roll, pitch) given at one heading of three (the rest
+    # NaN, as a WAMIT QTF at fewer headings than the first-order run), and a frequency
+    # outside the drift's range (NaN): the table keeps the heading with data, the DOFs
+    # without any are 0, the NaN frequency is dropped
+    import xarray as xr
+
+    from moorsim.hydro.database import DOFS
+    from moorsim.hydro.transfer import drift_table
+
+    omega, beta = np.array([0.5, 1.0, 1.5]), np.radians([-90.0, 0.0, 90.0])
+    d = np.full((3, 3, 6), np.nan)
+    d[:2, 1, [0, 1, 5]] = [[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]
+    ds = xr.Dataset({"drift_force": (("omega", "wave_direction", "influenced_dof"), d)},
+                    coords={"omega": omega, "wave_direction": beta,
+                            "influenced_dof": list(DOFS)})
+    table = drift_table(ds)
+    assert np.allclose(table.omega, [0.5, 1.0]) and np.allclose(table.heading, [0.0])
+    assert np.allclose(table.values[:, 0], [[1, 2, 0, 0, 0, 3], [4, 5, 0, 0, 0, 6]])
+    assert drift_table(ds.assign(drift_force=ds.drift_force * np.nan)) is None

@@ -113,3 +113,25 @@ def test_no_compiled_path_where_the_reference_is_needed(semi):
     assert semi.stepper("ABM4") is None
     conv = VesselSystem(dataclasses.replace(semi.case, radiation="convolution"))
     assert conv.stepper("RK4") is None
+    wind = VesselSystem(dataclasses.replace(semi.case, wind_model=object(),
+                                            wind_speed_mps=10.0))
+    assert wind.stepper("RK4") is None
+
+
+def test_full_qtf_drift(semi):
+    # the IEA-15 .12d (tests/data/iea15_wamit, 0 deg): the compiled sweep calls the same
+    # qtf_drift kernel as the reference; 30 components in the QTF's range
+    from pathlib import Path
+
+    from moorsim.io.wamit_drift import add_second_order
+
+    qtf = (Path(__file__).resolve().parents[1] / "data" / "iea15_wamit"
+           / "IEA-15-240-RWT-UMaineSemi.12d")
+    case = semi.case
+    db = add_second_order(case.body.database.copy(), {"12d": qtf}, "period", 1025.0,
+                          9.80665, 1.0)
+    waves = irregular(lambda w: jonswap(w, 6.0, 10.0), 30, 0.3, 2.4, seed=2, depth=200.0)
+    system = VesselSystem(dataclasses.replace(
+        case, waves=waves, drift="qtf", body=dataclasses.replace(case.body, database=db)))
+    assert system.stepper("RK4") is not None
+    assert _compare(system, _start(system)) < 1e-9

@@ -1,7 +1,8 @@
 """What the time and frequency domains take from a hydrodynamic database: the radiation
 state-space model as one linear system, the retardation kernel on a time step, added mass
 and damping at any frequency, and the wave excitation (and mean drift) of regular
-components at any relative heading.
+components at any relative heading, and the difference-frequency QTF at pairs of
+components.
 
 Headings: the database's ``wave_direction`` values are the directions the waves travel
 towards in body axes. A database that covers only ``[0, pi]`` (a body symmetric about its
@@ -175,11 +176,82 @@ def excitation_table(ds: xr.Dataset, axisymmetric: bool = False) -> HeadingTable
 
 def drift_table(ds: xr.Dataset, axisymmetric: bool = False) -> HeadingTable | None:
     """The mean drift force per unit amplitude squared [N/m^2, N m/m^2] over the full
-    circle, or None when the database has none."""
+    circle, or None when the database has none. Headings the database gives no drift at
+    (all NaN: a WAMIT QTF at fewer headings than the first-order run) are left out, a
+    DOF it gives at no frequency (the far-field drift's heave, roll and pitch, a ``.8``
+    file's) is 0, and frequencies with NaN left are dropped."""
     if "drift_force" not in ds:
         return None
     d = ds.drift_force.transpose("omega", "wave_direction", "influenced_dof")
+    v = np.real(d.values).astype(float)
+    known = ~np.all(np.isnan(v), axis=(0, 2))
+    if not known.any():
+        return None
+    v = v[:, known]
+    v = np.where(np.all(np.isnan(v), axis=(0, 1), keepdims=True), 0.0, v)
     w = d.omega.values.astype(float)
-    use = np.isfinite(w) & (w > 0) & np.all(np.isfinite(d.values), axis=(1, 2))
-    b, v = _full_circle(d.wave_direction.values, np.real(d.values[use]), MIRROR)
+    use = np.isfinite(w) & (w > 0) & np.all(np.isfinite(v), axis=(1, 2))
+    if not use.any():
+        return None
+    b, v = _full_circle(d.wave_direction.values[known], v[use], MIRROR)
     return HeadingTable(w[use], b, v, axisymmetric)
+
+
+# -- second order -------------------------------------------------------------------------
+@dataclass(frozen=True)
+class QtfTable:
+    """The difference-frequency QTF [N/m^2, N m/m^2] over the full circle of headings:
+    ``values`` (n, n, n_heading, 6) complex at ``omega`` x ``omega`` [rad/s] (ascending),
+    Hermitian in the two frequencies, moorsim's convention
+    ``F(t) = Re sum_i sum_j a_i a_j T_ij exp(i (theta_i - theta_j))``."""
+
+    omega: np.ndarray
+    heading: np.ndarray
+    values: np.ndarray
+    axisymmetric: bool = False
+
+    def at_components(self, omega) -> np.ndarray:
+        """``T`` (n, n, n_heading, 6) at every pair of the component frequencies
+        ``omega`` (n,) [rad/s]: bilinear in (omega_1, omega_2), zero where either lies
+        outside the tabulated range, exactly Hermitian (``T_ji = conj(T_ij)``)."""
+        w = np.asarray(omega, float)
+        i0, i1, f, inside = _linear_weights(self.omega, w)
+        v = self.values
+        rows = (1.0 - f)[:, None, None, None] * v[i0] + f[:, None, None, None] * v[i1]
+        out = ((1.0 - f)[None, :, None, None] * rows[:, i0]
+               + f[None, :, None, None] * rows[:, i1])
+        out[~inside] = 0.0
+        out[:, ~inside] = 0.0
+        return 0.5 * (out + np.conj(np.swapaxes(out, 0, 1)))
+
+    def diagonal(self, omega) -> np.ndarray:
+        """The mean drift ``T_jj`` (n, n_heading, 6) [N/m^2, N m/m^2] at ``omega``."""
+        t = self.at_components(omega)
+        return np.real(np.einsum("iihd->ihd", t))
+
+
+def _linear_weights(grid: np.ndarray, w: np.ndarray):
+    """Indices ``i0, i1``, weights ``f`` of linear interpolation of ``w`` on the ascending
+    ``grid`` and whether each value lies inside it."""
+    inside = (w >= grid[0]) & (w <= grid[-1])
+    i0 = np.clip(np.searchsorted(grid, w, side="right") - 1, 0, max(grid.size - 2, 0))
+    i1 = np.minimum(i0 + 1, grid.size - 1)
+    span = np.where(i1 > i0, grid[i1] - grid[i0], 1.0)
+    f = np.clip(np.where(i1 > i0, (w - grid[i0]) / span, 0.0), 0.0, 1.0)
+    return i0, i1, f, inside
+
+
+def qtf_table(ds: xr.Dataset, axisymmetric: bool = False) -> QtfTable | None:
+    """The difference-frequency ``qtf`` of a database (:mod:`moorsim.io.wamit_drift`)
+    over the full circle (a ``[0, pi]`` set mirrored, ``T(-beta) = S T(beta)``), or None
+    when the database has none."""
+    if "qtf" not in ds:
+        return None
+    q = ds.qtf.transpose("omega1", "omega2", "qtf_direction", "influenced_dof")
+    w = q.omega1.values.astype(float)
+    if not np.array_equal(w, q.omega2.values.astype(float)) or np.any(np.diff(w) <= 0):
+        raise CaseError("the database's qtf needs one ascending frequency grid for "
+                        "omega1 and omega2")
+    n, m = w.size, q.sizes["qtf_direction"]
+    b, v = _full_circle(q.qtf_direction.values, q.values.reshape(n * n, m, 6), MIRROR)
+    return QtfTable(w, b, v.reshape(n, n, b.size, 6), axisymmetric)

@@ -36,8 +36,11 @@ def base_dir(source: str) -> Path:
 
 
 def _wamit_files(prefix: Path) -> list[Path]:
+    """The run's ``.1`` (required), ``.3``, ``.hst`` and second-order ``.8``, ``.9``,
+    ``.12d``, ``.12s`` files that exist (their contents key the derived cache)."""
     stem = prefix.with_suffix("") if prefix.suffix == ".1" else prefix
-    files = [stem.with_name(stem.name + s) for s in (".1", ".3", ".hst")]
+    files = [stem.with_name(stem.name + s)
+             for s in (".1", ".3", ".hst", ".8", ".9", ".12d", ".12s")]
     missing = [f.name for f in files[:1] if not f.is_file()]
     if missing:
         raise CaseError(f"hydro.wamit: {str(stem)!r} has no {missing[0]} file")

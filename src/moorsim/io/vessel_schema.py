@@ -22,7 +22,9 @@ class HydroSourceSpec(Strict):
     derived (cached after the first run)."""
 
     wamit: str | None = Field(None, description="WAMIT output prefix or .1 file, relative "
-                                                "to the case file (.1, .3, .hst)")
+                                                "to the case file (.1, .3, .hst; the "
+                                                ".8/.9 drift and .12d/.12s QTF beside "
+                                                "them are read too)")
     database: str | None = Field(None, description="a moorsim or Capytaine NetCDF "
                                                    "database, relative to the case file")
     case: str | None = Field(None, description="a kind: hydro case (solved by Capytaine)")
@@ -117,9 +119,10 @@ class WavesSpec(Strict):
                                   "in equal bins")
     seed: Annotated[int, Field(ge=0)] = Field(1, description="seed of the random phases")
     ramp_s: NonNegative = Field(0.0, description="start-up ramp of the wave loads [s]")
-    drift: Literal["mean", "newman", "none"] = Field(
-        "mean", description="wave drift from the database's mean drift coefficients: the "
-                            "mean, Newman's slowly varying drift, or none")
+    drift: Literal["mean", "newman", "qtf", "none"] = Field(
+        "mean", description="wave drift: the mean of the database's mean drift "
+                            "coefficients, Newman's slowly varying drift from them, the "
+                            "full difference-frequency QTF (WAMIT .12d), or none")
     point_m: Annotated[list[Finite], Field(min_length=2, max_length=2)] | None = Field(
         None, description="earth (x, y) [m] where the wave elevation is also output")
 

@@ -1,5 +1,6 @@
 """WAMIT numeric output files (``.1``, ``.3``, ``.3fk``, ``.3sc``, ``.hst``) to and from the
-hydrodynamic database of :mod:`moorsim.hydro.database`.
+hydrodynamic database of :mod:`moorsim.hydro.database`; the second-order files beside them
+(``.8``, ``.9`` mean drift, ``.12d``, ``.12s`` QTF) are read by :mod:`moorsim.io.wamit_drift`.
 
 Conventions (checked on the IEA-15 MW UMaine semi-submersible files, WAMIT 7.311, and
 OpenFAST HydroDyn's reader; see ``tests/hydro/test_wamit.py``):
@@ -75,7 +76,9 @@ DEFAULT_G = 9.80665
 EXCITATION = {"3": "excitation_force", "3fk": "Froude_Krylov_force",
               "3sc": "diffraction_force"}
 DATA_KINDS = ("1", *EXCITATION, "hst")
+SECOND_KINDS = ("8", "9", "12d", "12s")  # read by moorsim.io.wamit_drift
 INPUT_KINDS = ("gdf", "pot", "cfg", "out")
+KINDS = DATA_KINDS + SECOND_KINDS + INPUT_KINDS
 NUM = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eEdD][-+]?\d+)?"
 DAMPING_NOISE = 1e-5  # negative B_ii not reported, relative to the mode's largest |B_ii|
 DAMPING_WARN = 1e-2  # negative B_ii beyond this share of the largest: a warning (else info)
@@ -461,7 +464,7 @@ def _kind_of(path: Path) -> str | None:
     """The kind of a WAMIT file from its name (``.out.wamit`` counts as ``out``)."""
     name = path.name.lower()
     suffix = path.suffix.lower().lstrip(".")
-    if suffix in DATA_KINDS or suffix in INPUT_KINDS:
+    if suffix in KINDS:
         return suffix
     return "out" if ".out." in name else None
 
@@ -484,15 +487,15 @@ def _companion(prefix: Path, kind: str) -> Path | None:
 
 
 def _files_of_prefix(prefix: Path) -> dict[str, Path]:
-    """``<prefix>.1`` and ``.3`` (one of them required), ``.3fk``, ``.3sc``, ``.hst`` and
-    the run's input files."""
+    """``<prefix>.1`` and ``.3`` (one of them required), ``.3fk``, ``.3sc``, ``.hst``, the
+    second-order ``.8``, ``.9``, ``.12d``, ``.12s`` and the run's input files."""
     text = str(prefix)
     for kind in DATA_KINDS:
         if text.lower().endswith("." + kind) and prefix.is_file():
             prefix = Path(text[: -len(kind) - 1])
             break
     files: dict[str, Path] = {}
-    for kind in DATA_KINDS:
+    for kind in DATA_KINDS + SECOND_KINDS:
         path = Path(f"{prefix}.{kind}")
         if path.is_file():
             files[kind] = path
@@ -518,14 +521,13 @@ def _files_of(source) -> dict[str, Path]:
             kind = _kind_of(Path(item))
             if kind is None:
                 raise CaseError(f"{str(item)!r} is not a WAMIT file kind "
-                                f"({', '.join(DATA_KINDS + INPUT_KINDS)})")
+                                f"({', '.join(KINDS)})")
             files[kind] = Path(item)
     else:
         raise CaseError(f"WAMIT files {source!r}: give a prefix, paths or a mapping")
     for kind, path in files.items():
-        if kind not in DATA_KINDS + INPUT_KINDS:
-            raise CaseError(f"WAMIT file kind {kind!r} is not one of "
-                            f"{', '.join(DATA_KINDS + INPUT_KINDS)}")
+        if kind not in KINDS:
+            raise CaseError(f"WAMIT file kind {kind!r} is not one of {', '.join(KINDS)}")
         if not path.is_file():
             raise ResultFileError(f"WAMIT file {str(path)!r} not found")
     if "1" not in files and "3" not in files:
@@ -664,10 +666,13 @@ def _warn_frequency_sets(files: Mapping[str, Path], sets: dict[str, set[float]])
 def read_wamit(prefix_or_paths, rho: float | None = None, g: float | None = None,
                ulen: float | None = None, water_depth: float | None = None,
                period_column: PeriodColumn | None = None) -> xr.Dataset:
-    """Read WAMIT ``.1``, ``.3`` (``.3fk``, ``.3sc``) and ``.hst`` files into a database.
+    """Read WAMIT ``.1``, ``.3`` (``.3fk``, ``.3sc``) and ``.hst`` files into a database,
+    with the second-order ``.8``/``.9`` mean drift and ``.12d``/``.12s`` QTF where given
+    (:mod:`moorsim.io.wamit_drift`).
 
-    ``prefix_or_paths``: the common prefix (``"dir/run"`` for ``dir/run.1``...; ``.1`` and
-    ``.3`` must exist), a mapping kind -> path (kinds ``1 3 3fk 3sc hst gdf pot cfg out``),
+    ``prefix_or_paths``: the common prefix (``"dir/run"`` for ``dir/run.1``...; ``.1`` or
+    ``.3`` must exist), a mapping kind -> path (kinds ``1 3 3fk 3sc hst 8 9 12d 12s gdf
+    pot cfg out``),
     an iterable of paths (kinds from their suffixes) or what :func:`write_wamit` returned.
     ``rho`` [kg/m^3], ``g`` [m/s^2], ``ulen`` [m] and ``water_depth`` [m] (``inf``: deep)
     default to the run's files (see the module docstring); ``period_column`` to the
@@ -706,7 +711,7 @@ def _build(files: Mapping[str, Path], column: PeriodColumn, rho: float, g: float
     _warn_frequency_sets(files, omega_sets)
     omega = np.array(sorted(set().union(*omega_sets.values())))
     betas = sorted({b for k, t in tables.items() if k in EXCITATION for b in t[1]})
-    names = ", ".join(p.name for k, p in files.items() if k in DATA_KINDS)
+    names = ", ".join(p.name for k, p in files.items() if k in DATA_KINDS + SECOND_KINDS)
     ds = empty_database(omega, np.deg2rad(betas), rho=rho, g=g, water_depth=depth,
                         source=f"WAMIT: {names}")
     for kind, table in tables.items():
@@ -728,6 +733,10 @@ def _build(files: Mapping[str, Path], column: PeriodColumn, rho: float, g: float
     else:
         LOG.warning("no WAMIT .hst file: hydrostatic_stiffness left 0")
     ds.attrs.update(wamit_ulen=float(ulen), wamit_period_column=column)
+    if any(k in files for k in SECOND_KINDS):
+        from .wamit_drift import add_second_order
+
+        ds = add_second_order(ds, files, column, rho, g, ulen)
     return ds
 
 
@@ -848,7 +857,8 @@ def write_wamit(ds: xr.Dataset, prefix: str | Path, ulen: float = 1.0,
     Frequencies whose values are all NaN are left out of a file (the excitation at 0 and
     inf, typically); partly NaN data raise :class:`CaseError`.
     Returns the written files with the settings to read them back:
-    ``read_wamit(write_wamit(ds, prefix))`` gives ``ds`` again to 1e-9 relative.
+    ``read_wamit(write_wamit(ds, prefix))`` gives ``ds`` again to 1e-9 relative. The
+    second-order variables (``drift_force``, ``qtf``) are not written.
     """
     column = _check_column(period_column)
     if not ulen > 0.0:

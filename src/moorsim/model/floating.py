@@ -79,7 +79,8 @@ class VesselCase:
     :data:`RADIATION_METHODS` (the state-space fit is the default; ``convolution`` the
     reference, with the kernel truncated at ``kernel_t_max_s``); ``drift``: ``mean``
     (mean wave drift of each component from the database, if it has one), ``newman``
-    (Newman's slowly varying drift from the same coefficients) or ``none``;
+    (Newman's slowly varying drift from the same coefficients), ``qtf`` (the full
+    difference-frequency QTF sum over pairs of components) or ``none``;
     ``mooring``: catenary lines (6-DOF fairlead loads of the quasi-static line engine) or
     None; ``trim``: their vertical load and roll and pitch moments at rest are balanced
     by ballast (constant), so the body floats at rest where the database was computed;

@@ -6,7 +6,10 @@ amplitude ``X_j`` (body axes) is interpolated linearly between the tabulated hea
 (periodic), or, for an axisymmetric body tabulated at one heading ``h0``, turned from it
 (the horizontal force and the roll-pitch moment rotate by ``beta_j - psi - h0``). The
 force is ``Re(sum_j X_j a_j exp(i (phi_j + k_j (x cos beta_j + y sin beta_j) - omega_j t)))``
-times the ramp (conventions in :mod:`moorsim.physics.waves`).
+times the ramp (conventions in :mod:`moorsim.physics.waves`). The second-order drift:
+the mean and Newman's slowly varying drift from the mean drift coefficients
+(:func:`drift`), and the full difference-frequency QTF sum over pairs of components
+(:func:`qtf_drift`).
 """
 
 from __future__ import annotations
@@ -184,6 +187,52 @@ def excitation_long_crested(rel: float, re, im, heading, axisymmetric: bool, c, 
 
 
 @numba.njit(cache=True)
+def _pair_heading(r1: float, r2: float) -> float:
+    """The mean of two relative headings [rad] (along the shorter arc between them)."""
+    if r1 == r2:
+        return r1
+    d = (r2 - r1 + math.pi) % (2.0 * math.pi) - math.pi
+    return r1 + 0.5 * d
+
+
+@numba.njit(cache=True)
+def _pairs_at(table, h: int, zr, zi) -> np.ndarray:
+    """``Re sum_i sum_j T_ij z_i conj(z_j)`` (6,) at the tabulated heading ``h``, over
+    ``i <= j`` (Hermitian: the pairs ``j > i`` twice)."""
+    out = np.zeros(6)
+    n = zr.size
+    for i in range(n):
+        for j in range(i, n):
+            pr = zr[i] * zr[j] + zi[i] * zi[j]  # z_i conj(z_j)
+            pim = zi[i] * zr[j] - zr[i] * zi[j]
+            w = 1.0 if i == j else 2.0
+            for d in range(6):
+                t = table[i, j, h, d]
+                out[d] += w * (t.real * pr - t.imag * pim)
+    return out
+
+
+@numba.njit(cache=True)
+def _pairs_by_heading(table, heading, rel, axisymmetric: bool, zr, zi) -> np.ndarray:
+    """The same sum with each pair's ``T_ij`` at the mean of its two relative headings."""
+    out = np.zeros(6)
+    v = np.zeros(6, dtype=table.dtype)
+    brk = np.array([np.nan, 0.0, 0.0, 0.0, 1.0, 0.0])
+    n = zr.size
+    for i in range(n):
+        row = table[i]
+        for j in range(i, n):
+            _at_heading(row, j, heading, _pair_heading(rel[i], rel[j]), axisymmetric, v,
+                        brk)
+            pr = zr[i] * zr[j] + zi[i] * zi[j]
+            pim = zi[i] * zr[j] - zr[i] * zi[j]
+            w = 1.0 if i == j else 2.0
+            for d in range(6):
+                out[d] += w * (v[d].real * pr - v[d].imag * pim)
+    return out
+
+
+@numba.njit(cache=True)
 def drift_long_crested(rel: float, mean_table, table, heading, axisymmetric: bool, amp, c,
                        s, ramp: float, newman: bool) -> np.ndarray:
     """The wave drift (6,) of a long-crested sea as :func:`drift`: ``mean_table``
@@ -215,3 +264,55 @@ def drift_long_crested(rel: float, mean_table, table, heading, axisymmetric: boo
         sign = 1.0 if mean[d] >= 0.0 else -1.0
         out[d] = sign * (re[d] * re[d] + im[d] * im[d]) * ramp * ramp
     return out
+
+
+@numba.njit(cache=True)
+def _long_crested(table, heading, rel: float, axisymmetric: bool, zr, zi) -> np.ndarray:
+    """The sum for one relative heading ``rel`` of every component: linear in ``T``, so
+    the heading interpolation (or an axisymmetric body's turn) is applied to the sums."""
+    if axisymmetric or heading.size == 1:
+        out = _pairs_at(table, 0, zr, zi)
+        if axisymmetric:
+            turn = rel - heading[0]
+            c, s = math.cos(turn), math.sin(turn)
+            out[0], out[1] = c * out[0] - s * out[1], s * out[0] + c * out[1]
+            out[3], out[4] = c * out[3] - s * out[4], s * out[3] + c * out[4]
+        return out
+    i0, i1, w = _bracket(heading, rel)
+    out = _pairs_at(table, i0, zr, zi) * (1.0 - w)
+    if w > 0.0:
+        out += _pairs_at(table, i1, zr, zi) * w
+    return out
+
+
+@numba.njit(cache=True)
+def qtf_drift(t: float, x: float, y: float, psi: float, omega, amp, k, beta, phase, table,
+              heading, axisymmetric: bool, ramp: float) -> np.ndarray:
+    """The slowly varying wave drift (6,) [N, N m] in body axes from the full
+    difference-frequency QTF ``table`` (n, n, n_heading, 6) complex [N/m^2, N m/m^2] at
+    every pair of the components (Hermitian, moorsim's convention):
+    ``F = Re sum_i sum_j a_i a_j T_ij exp(i (theta_i - theta_j))``, ``theta_j`` the
+    component's phase at the body (``phi_j + k_j . x - omega_j t``), times the ramp
+    squared. ``T_ij`` is taken at the mean of the two relative headings ``beta - psi``
+    (exact for a long-crested sea; short-crested: the unidirectional QTF at the mean
+    direction of the pair) and interpolated between the tabulated headings as the
+    first-order excitation. The Hermitian symmetry halves the double sum: O(n^2 / 2)
+    per call."""
+    n = omega.size
+    zr = np.empty(n)
+    zi = np.empty(n)
+    rel = np.empty(n)
+    same = True
+    for j in range(n):
+        ph = _phase(j, t, x, y, omega, k, beta, phase)
+        zr[j] = amp[j] * math.cos(ph)
+        zi[j] = amp[j] * math.sin(ph)
+        rel[j] = beta[j] - psi
+        same = same and rel[j] == rel[0]
+    if n == 0:
+        return np.zeros(6)
+    if same:
+        out = _long_crested(table, heading, rel[0], axisymmetric, zr, zi)
+    else:
+        out = _pairs_by_heading(table, heading, rel, axisymmetric, zr, zi)
+    return out * ramp * ramp

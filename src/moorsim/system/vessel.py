@@ -21,16 +21,24 @@ the small-angle coupling is neglected. Details and assumptions: docs/wave-time-d
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 
 from ..conventions import POSITIONS6, VELOCITIES6
 from ..errors import CaseError
-from ..hydro.transfer import drift_table, excitation_table, kernel, radiation_state_space
+from ..hydro.transfer import (
+    drift_table,
+    excitation_table,
+    kernel,
+    qtf_table,
+    radiation_state_space,
+)
 from ..lines.loads6_kernel import loads6
 from ..lines.statics6 import mooring_load6
 from ..model.floating import VesselCase
 from ..numerics.jacobian import central_jacobian
-from ..physics.wave_loads import drift, excitation
+from ..physics.wave_loads import drift, excitation, qtf_drift
 from .base import BaseSystem, Guess, Output
 from .vessel_kernel import (
     DRIFT_MODES,
@@ -39,6 +47,8 @@ from .vessel_kernel import (
     long_crested_tables,
     modal_radiation,
 )
+
+LOG = logging.getLogger(__name__)
 
 
 class VesselSystem(BaseSystem):
@@ -93,16 +103,52 @@ class VesselSystem(BaseSystem):
                             "narrow waves.omega_range_radps")
         self._table = table
         self._xc = table.at_frequencies(w.omega)  # (n, n_heading, 6)
-        self._dc = None
-        if case.drift != "none":
+        self._dc = self._qc = None
+        if case.drift == "qtf":
+            self._qtf(case)
+        elif case.drift != "none":
             dt = drift_table(case.body.database, case.body.axisymmetric)
             if dt is None and case.drift == "newman":
                 raise CaseError(f"case {case.name!r}: waves.drift newman needs the mean "
                                 "drift coefficients in the database (drift_force: a hydro "
-                                "case with body inertia, or WAMIT .8/.9 files)")
+                                "case with body inertia, or WAMIT .8/.9/.12d files)")
             if dt is not None:
+                self._one_heading(case, dt.heading, "mean drift coefficients")
                 self._dheading = dt.heading
                 self._dc = np.ascontiguousarray(dt.at_frequencies(w.omega))
+
+    def _qtf(self, case: VesselCase) -> None:
+        """The QTF at every pair of components (n, n, n_heading, 6), computed once; its
+        diagonal is the mean drift (the calm-water equilibrium's steady load)."""
+        w = case.waves
+        qt = qtf_table(case.body.database, case.body.axisymmetric)
+        if qt is None:
+            raise CaseError(f"case {case.name!r}: waves.drift qtf needs the database's "
+                            "difference-frequency QTF (qtf: a WAMIT .12d file beside the "
+                            ".1/.3)")
+        self._one_heading(case, qt.heading, "QTF")
+        out = (w.omega < qt.omega[0]) | (w.omega > qt.omega[-1])
+        if out.any():
+            share = float(np.sum(w.amplitude[out] ** 2) / np.sum(w.amplitude ** 2))
+            LOG.warning("case %r: %d wave components (%.2g %% of the variance) lie outside "
+                        "the QTF's frequencies %.4g-%.4g rad/s: no drift from them",
+                        case.name, int(out.sum()), 100 * share, qt.omega[0], qt.omega[-1])
+        self._dheading = qt.heading
+        self._qc = np.ascontiguousarray(qt.at_components(w.omega))
+        self._dc = np.ascontiguousarray(np.real(np.einsum("iihd->ihd", self._qc)))
+
+    @staticmethod
+    def _one_heading(case: VesselCase, heading: np.ndarray, what: str) -> None:
+        """Drift data at one heading serve only waves from it (or an axisymmetric body);
+        the yaw's change of the relative heading is then not followed."""
+        if heading.size != 1 or case.body.axisymmetric:
+            return
+        off = np.abs(np.angle(np.exp(1j * (case.waves.direction - heading[0]))))
+        if np.any(off > 1e-6):
+            raise CaseError(f"case {case.name!r}: the database's {what} are given at one "
+                            f"heading ({np.degrees(heading[0]):g} deg) only and the waves "
+                            "come from others: set waves.drift: none, or give them at "
+                            "more headings")
 
     # -- loads --------------------------------------------------------------------------
     def wave_force(self, t: float, x: float, y: float, psi: float) -> np.ndarray:
@@ -131,12 +177,18 @@ class VesselSystem(BaseSystem):
         return mooring_load6(ms, pos)
 
     def drift_force(self, t: float, x: float, y: float, psi: float) -> np.ndarray:
-        """Wave drift (6,) [N, N m] in body axes: the mean drift of every component, or
-        Newman's slowly varying drift (``case.drift``); zero without a drift table."""
+        """Wave drift (6,) [N, N m] in body axes: the mean drift of every component,
+        Newman's slowly varying drift or the full difference-frequency QTF sum
+        (``case.drift``; compiled: :mod:`moorsim.physics.wave_loads`); zero without a
+        drift table."""
         if self._xc is None or self._dc is None:
             return np.zeros(6)
         w = self.case.waves
         ramp = 1.0 if t >= w.ramp_s else float(w.ramp(t))
+        if self._qc is not None:
+            return qtf_drift(float(t), float(x), float(y), float(psi), w.omega,
+                             w.amplitude, w.wavenumber, w.direction, w.phase, self._qc,
+                             self._dheading, self.case.body.axisymmetric, ramp)
         return self._drift(t, x, y, psi, ramp, self.case.drift == "newman")
 
     def _drift(self, t: float, x: float, y: float, psi: float, ramp: float,
@@ -307,6 +359,7 @@ class VesselSystem(BaseSystem):
             heading=self._table.heading if n else np.zeros(1),
             dtab=self._dc if self._dc is not None else empty3,
             dheading=self._dheading if self._dc is not None else np.zeros(1),
+            qtab=self._qc if self._qc is not None else np.zeros((0, 0, 1, 6), complex),
             axisymmetric=bool(case.body.axisymmetric),
             drift_mode=DRIFT_MODES[case.drift] if self._dc is not None else 0,
             ramp_s=float(w.ramp_s) if n else 0.0, wave_scale=float(pv["wave_scale"]),

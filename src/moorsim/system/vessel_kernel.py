@@ -5,7 +5,7 @@ step rather than the Python call overhead of every load.
 
 Covered: rigid-body and A_inf inertia with held DOFs, hydrostatics, linear and quadratic
 viscous damping, the horizontal rigid-body terms, the block-diagonal radiation state
-space, first-order wave excitation and wave drift (mean, Newman) at the instantaneous
+space, first-order wave excitation and wave drift (mean, Newman, full QTF) at the instantaneous
 heading and position (:mod:`moorsim.physics.wave_loads`), the ramp, single-segment
 catenary lines (:func:`moorsim.lines.loads6_kernel.loads6`), the linear mooring spring,
 the steady load, and the current's kinematics. Not covered (the reference path runs):
@@ -30,9 +30,10 @@ from ..physics.wave_loads import (
     excitation,
     excitation_long_crested,
     phases_into,
+    qtf_drift,
 )
 
-DRIFT_MODES = {"none": 0, "mean": 1, "newman": 2}
+DRIFT_MODES = {"none": 0, "mean": 1, "newman": 2, "qtf": 3}
 
 
 class Model(NamedTuple):
@@ -70,8 +71,9 @@ class Model(NamedTuple):
     heading: np.ndarray      # (nh,)
     dtab: np.ndarray         # (n, nhd, 6) mean drift per component
     dheading: np.ndarray     # (nhd,)
+    qtab: np.ndarray         # (n, n, nhd, 6) complex QTF at the component pairs (qtf)
     axisymmetric: bool
-    drift_mode: int          # 0 none, 1 mean, 2 newman
+    drift_mode: int          # 0 none, 1 mean, 2 newman, 3 full QTF
     ramp_s: float
     wave_scale: float
     omega_max: float         # [rad/s] the fastest component
@@ -186,7 +188,12 @@ def _waves(m: Model, t: float, y: np.ndarray, f: np.ndarray) -> None:
     phases for both) while the phases stay in the exact range of the vector sine, else
     the component-by-component reference kernels."""
     ramp = _ramp(t, m.ramp_s)
-    if m.long_crested and m.omega_max * abs(t) < 0.5 * LIMIT:
+    if m.drift_mode == 3:
+        df = qtf_drift(t, y[0], y[1], y[5], m.omega, m.amp, m.wavenumber, m.direction,
+                       m.phase, m.qtab, m.dheading, m.axisymmetric, ramp)
+        wf = excitation(t, y[0], y[1], y[5], m.omega, m.amp, m.wavenumber, m.direction,
+                        m.phase, m.xtab, m.heading, m.axisymmetric, ramp)
+    elif m.long_crested and m.omega_max * abs(t) < 0.5 * LIMIT:
         phases_into(t, y[0], y[1], m.direction[0], m.omega, m.wavenumber, m.phase, m.ph,
                     m.cw, m.sw)
         rel = m.direction[0] - y[5]
