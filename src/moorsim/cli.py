@@ -286,15 +286,43 @@ def _statics6(case: str, set_: list[str] | None) -> None:
                                res.stiffness))
 
 
+def _vessel_statics(case: str, set_: list[str] | None, output: Path | None) -> None:
+    """A vessel case's equilibrium through the one System interface (hydrostatics, lines
+    and springs against the mean drift, current, wind and steady loads: the residual
+    every analysis uses) and its restoring stiffness ``K = -dF/dq`` there."""
+    from .analysis.equilibria import equilibria
+    from .analysis.frequency import linearised
+
+    loaded = api.load(case, set_, kinds=("vessel",))
+    ds = equilibria(loaded.system, case_hash=loaded.case_hash)
+    first = ds.isel(equilibrium=0)
+    x_eq = np.array([float(first[n]) for n in loaded.system.state_names])
+    names = ("x", "y", "z", "roll", "pitch", "psi")
+    out.print(f"[bold]{loaded.case.name}[/]: 6-DOF equilibrium under the mean loads")
+    for n in names:
+        v = float(first[n])
+        deg = n in ("roll", "pitch", "psi")
+        out.print(f"  {n:6s} = {np.degrees(v) if deg else v:14.6f} {'deg' if deg else 'm'}")
+    out.print(_stiffness_table("stiffness K = -dF/dq (lines, springs and hydrostatics)",
+                               names, linearised(loaded.system, x_eq)[0]))
+    if output is not None:
+        write_dataset(ds, output)
+        out.print(f"wrote {output}")
+
+
 @app.command()
 def statics(case: CaseArg, set_: SetOpt = None,
             output: Annotated[Path | None, typer.Option("-o", "--output",
                                                         help="write NetCDF")] = None,
             dof: Annotated[int, typer.Option(help="3 (horizontal) or 6 (with the case's "
                                                   "hydrostatics)")] = 3) -> None:
-    """Static equilibrium of a moored vessel under its steady load, and the stiffness."""
+    """Static equilibrium of a moored vessel under its steady load, and the stiffness (a
+    vessel case: the 6-DOF equilibrium of its System under every mean load)."""
     if dof not in (3, 6):
         raise MoorsimError(f"--dof {dof} is not allowed; use 3 or 6")
+    if registry.case_kind(case) == "vessel":
+        _vessel_statics(case, set_, output)
+        return
     if dof == 6:
         _statics6(case, set_)
         return
@@ -512,7 +540,7 @@ def _rao_table(ds, sea: bool) -> None:
     table = Table(title=f"{ds.attrs['case']}: response per DOF")
     for col in ("DOF", "peak |RAO|", "at omega [rad/s]",
                 *(("4 sigma", "Tz [s]") if sea else ())):
-        table.add_column(col, justify="right")
+        table.add_column(escape(col), justify="right")
     for k, dof in enumerate(ds.dof.values):
         amp = ds.rao_amplitude.values[:, k]
         i = int(np.argmax(amp))
@@ -520,6 +548,61 @@ def _rao_table(ds, sea: bool) -> None:
         if sea:
             row += [f"{ds.significant.values[k]:.4g}", f"{ds.zero_crossing_period.values[k]:.3g}"]
         table.add_row(*row)
+    out.print(table)
+
+
+@app.command()
+def screen(case: CaseArg, set_: SetOpt = None,
+           hs: Annotated[str, typer.Option(help="significant heights start:stop:n [m]")]
+           = "1:12:23",
+           tp: Annotated[str, typer.Option(help="peak periods start:stop:n [s]")]
+           = "4:20:33",
+           heading_deg: Annotated[str, typer.Option(
+               help="wave directions relative to the vessel, comma separated [deg]")]
+           = "0",
+           gamma: Annotated[float | None, typer.Option(
+               help="JONSWAP peak enhancement (default: DNV's rule per sea state)")] = None,
+           output: Annotated[Path | None, typer.Option("-o", "--output",
+                                                       help="write NetCDF")] = None) -> None:
+    """Frequency-domain screening of a vessel in waves: the significant motions of every
+    long-crested JONSWAP sea state of a grid (Hs x Tp x heading), and the worst per DOF
+    (the ones to simulate)."""
+    from .analysis.screening import screen as screen_states
+
+    loaded = api.load(case, set_, kinds=("vessel",))
+    grids = np.meshgrid(parse_grid("--hs", hs), parse_grid("--tp", tp),
+                        np.radians(_degrees("--heading-deg", heading_deg)), indexing="ij")
+    if gamma is not None and not (1.0 <= gamma <= 7.0):
+        raise MoorsimError(f"--gamma {gamma!r}: allowed 1 to 7 (DNV-RP-C205)")
+    ds = screen_states(loaded.system, *(g.ravel() for g in grids), gamma=gamma)
+    ds.attrs["case_hash"] = loaded.case_hash
+    path = output or api.default_output(loaded.system.name, "screen")
+    write_dataset(ds, path)
+    _screen_table(ds)
+    out.print(f"{ds.sea_state.size} sea states; wrote {path}")
+
+
+def _degrees(option: str, text: str) -> np.ndarray:
+    """Comma-separated finite angles [deg]; one-line error otherwise."""
+    try:
+        vals = np.array([float(v) for v in text.split(",")])
+    except ValueError:
+        raise MoorsimError(f"{option} {text!r}: expected comma-separated degrees") from None
+    if not np.all(np.isfinite(vals)) or np.any(np.abs(vals) > 360.0):
+        raise MoorsimError(f"{option} {text!r}: allowed finite angles within +-360 deg")
+    return vals
+
+
+def _screen_table(ds) -> None:
+    table = Table(title=f"{ds.attrs['case']}: worst sea state per DOF")
+    for col in ("DOF", "4 sigma", "Hs [m]", "Tp [s]", "heading [deg]", "Tz [s]"):
+        table.add_column(escape(col), justify="right")
+    for k, dof in enumerate(ds.dof.values):
+        i = int(np.nanargmax(ds.significant.values[:, k]))
+        table.add_row(str(dof), f"{ds.significant.values[i, k]:.4g}",
+                      f"{ds.hs.values[i]:.3g}", f"{ds.tp.values[i]:.3g}",
+                      f"{np.degrees(ds.heading.values[i]):.0f}",
+                      f"{ds.zero_crossing_period.values[i, k]:.3g}")
     out.print(table)
 
 

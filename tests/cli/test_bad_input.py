@@ -464,3 +464,122 @@ def test_every_malformed_case_is_refused_by_every_command(bad, command, tmp_path
     assert "Traceback" not in err, (label, command)
     assert len(errors) == 1 and len(lines) <= 3, (label, command, err[-1500:])
     assert seconds < TIME_LIMIT_S, (label, command, seconds)
+
+
+# ------------------------------------------------------------------ vessel databases
+
+
+def _wamit_raw(case: str):
+    """The raw (underived) database of a bundled WAMIT vessel case."""
+    from moorsim.io.vessel_case import base_dir
+    from moorsim.io.wamit import read_wamit
+
+    h = casefile.read_raw(case)["hydro"]
+    return read_wamit(base_dir(case) / h["wamit"], rho=h["rho_kgpm3"], g=h["g_mps2"],
+                      ulen=h["ulen_m"], water_depth=h.get("water_depth_m"))
+
+
+def _vessel_case(folder: Path, case: str, db, **changes) -> str:
+    """A copy of a bundled vessel case on the database ``db`` (written beside it), with
+    top-level sections updated by ``changes``."""
+    from moorsim.hydro.database import write_database
+
+    folder.mkdir(parents=True, exist_ok=True)
+    write_database(db, folder / "db.nc")
+    raw = casefile.read_raw(case)
+    raw["hydro"] = {"database": "db.nc", "kernel_t_max_s": 30.0, "kernel_dt_s": 0.1,
+                    "state_space_error": 0.05, "axisymmetric": raw["hydro"].get(
+                        "axisymmetric", False)}
+    for key, value in changes.items():
+        raw[key] = {**raw.get(key, {}), **value} if isinstance(value, dict) else value
+    return case_file(folder, "case.yaml", yaml.safe_dump(raw, sort_keys=False))
+
+
+SEA = {"n_components": 20, "omega_range_radps": [0.3, 2.0]}
+
+
+@pytest.fixture(scope="module")
+def vessel_inputs(tmp_path_factory) -> dict[str, str]:
+    """Malformed vessel cases, built once from the bundled WAMIT databases with xarray:
+    name -> case file."""
+    import numpy as np
+
+    root = tmp_path_factory.mktemp("vessel-bad")
+    semi, sphere = _wamit_raw("iea15-semi-jonswap"), _wamit_raw("oes-sphere-decay")
+    beta = semi.wave_direction.values
+    quarter = semi.isel(wave_direction=np.flatnonzero((beta > -1e-9) & (beta < np.pi / 2
+                                                                        + 1e-9)))
+    one = semi.isel(wave_direction=np.flatnonzero(np.abs(beta) < 1e-9))
+    w = semi.omega.values
+    coarse = semi.isel(omega=np.flatnonzero(~np.isfinite(w) | (np.arange(w.size) % 5 == 0)))
+    finite = np.isfinite(sphere.omega.values)
+    no_inf = sphere.isel(omega=np.flatnonzero(finite))
+    no_inf = no_inf.assign(added_mass=no_inf.added_mass * np.nan)
+    jonswap = "iea15-semi-jonswap"
+    return {
+        "partial": _vessel_case(root / "partial", jonswap, quarter,
+                                waves={**SEA, "direction_deg": 150.0}),
+        "partial-ok": _vessel_case(root / "partial-ok", jonswap, quarter,
+                                   waves={**SEA, "direction_deg": 45.0}),
+        "one-heading": _vessel_case(root / "one", jonswap, one,
+                                    waves={**SEA, "direction_deg": 30.0}),
+        "coarse": _vessel_case(root / "coarse", jonswap, coarse),
+        "no-a-inf": _vessel_case(root / "no-inf", "oes-sphere-decay", no_inf),
+        "no-added-mass": _vessel_case(root / "no-am", "oes-sphere-decay",
+                                      no_inf.drop_vars("added_mass")),
+    }
+
+
+@pytest.mark.parametrize("command", ["simulate", "rao"])
+@pytest.mark.parametrize(("name", "fragments"), [
+    # (a) headings 0-90 deg, mirrored to -90..90: 150 deg is not extrapolated
+    ("partial", ["waves.direction_deg", "relative wave heading 150 deg",
+                 "covered: -90 to 90 deg", "allowed:"]),
+    # (a) a WAMIT set with heading 0 only, for a body that is not axisymmetric
+    ("one-heading", ["relative wave heading 30 deg", "0 only", "hydro.axisymmetric"]),
+    # (b) every 5th frequency: d_omega 0.25 rad/s resolves K(t) to 12.6 s, not 30 s
+    ("coarse", ["hydro.kernel_t_max_s: 30 s", "d_omega = 0.25 rad/s", "at most 12.57 s"]),
+    # (d) no omega = inf row and no finite-frequency added mass: no A_inf
+    ("no-a-inf", ["no infinite-frequency added mass A_inf", "omega = inf",
+                  "Ogilvie", "WAMIT: period 0"]),
+    ("no-added-mass", ["has no added_mass"]),
+])
+def test_a_vessel_database_it_cannot_use_is_one_line(vessel_inputs, command, name,
+                                                     fragments):
+    args = ["--t-end", "10"] if command == "simulate" else []
+    line = refused(command, vessel_inputs[name], *args, "-o", f"{vessel_inputs[name]}.nc")
+    for fragment in fragments:
+        assert fragment in line, line
+
+
+def test_headings_within_a_partial_set_are_accepted(vessel_inputs):
+    path = vessel_inputs["partial-ok"]
+    code, _, err, _ = main("rao", path, "-o", f"{path}.nc")
+    assert code == 0, err[-2000:]
+    refused("rao", path, "--heading-deg", "-120", "-o", f"{path}.nc",
+            fragment="--heading-deg")
+
+
+@pytest.mark.parametrize(("case", "sets", "fragments"), [
+    # (c) RK4 beyond |lambda| h = 2.5 of the state-space fit's fastest pole (4.65 1/s)
+    ("iea15-semi-decay", ["simulation.output_step_s=2.0", "simulation.time_step_s=1.0"],
+     ["simulation.time_step_s: 1 s is too long for RK4", "radiation state-space fit",
+      "|lambda| = 4.652 1/s", "at most 0.537 s"]),
+    ("iea15-semi-decay", ["simulation.output_step_s=1.0"],
+     ["simulation.time_step_s: 1 s", "at most 0.537 s", "the step is the output step"]),
+    # ... and of a motion mode: no radiation memory, the sphere's heave (4.4 s)
+    ("oes-sphere-decay", ["radiation=none", "simulation.output_step_s=2.0"],
+     ["the heave mode (natural period", "at most 1.7"]),
+    # ABM4's limit, 0.9
+    ("oes-sphere-decay", ["simulation.method=ABM4", "simulation.output_step_s=0.5"],
+     ["too long for ABM4", "at most 0.176 s"]),
+    # the convolution's history samples K(t) once a step: pi/h above omega_max 8.4 rad/s
+    ("oes-sphere-decay", ["radiation=convolution", "simulation.output_step_s=0.5"],
+     ["simulation.time_step_s: 0.5 s is too long for the convolution",
+      "omega_max = 8.4 rad/s", "at most 0.374 s"]),
+])
+def test_a_vessel_time_step_beyond_its_limit_is_one_line(tmp_path, case, sets, fragments):
+    args = [a for s in sets for a in ("--set", s)]
+    line = refused("simulate", case, *args, "--t-end", "10", "-o", str(tmp_path / "o.nc"))
+    for fragment in fragments:
+        assert fragment in line, line

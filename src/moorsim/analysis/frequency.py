@@ -45,6 +45,18 @@ def linearised(system, x_eq: np.ndarray | None = None) -> tuple[np.ndarray, np.n
     return jac[:, :6], jac[:, 6:]
 
 
+def radiation(system, omega) -> tuple[np.ndarray, np.ndarray]:
+    """Added mass [kg ...] and radiation damping [N s/m ...] (n, 6, 6) at ``omega``
+    [rad/s]: the database's, or with ``radiation: none`` A_inf and no damping (the
+    time domain's model then)."""
+    w = np.atleast_1d(np.asarray(omega, float))
+    body = system.case.body
+    if system.case.radiation == "none":
+        a_inf = body.added_mass_inf()
+        return np.broadcast_to(a_inf, (w.size, 6, 6)), np.zeros((w.size, 6, 6))
+    return radiation_at(body.database, w)
+
+
 def transfer(system, omega, x_eq: np.ndarray | None = None,
              extra_damping: np.ndarray | None = None, lin=None) -> np.ndarray:
     """The admittance ``H(omega)`` (n, 6, 6): motion per unit force of the free DOFs
@@ -56,14 +68,14 @@ def transfer(system, omega, x_eq: np.ndarray | None = None,
     k, b_lin = linearised(system, x_eq) if lin is None else lin
     if extra_damping is not None:
         b_lin = b_lin + np.diag(extra_damping)
-    a, b = radiation_at(body.database, w)
+    a, b = radiation(system, w)
     m = body.rigid_mass()
     free = body.free
     idx = np.ix_(free, free)
+    z = (k[None] - (w**2)[:, None, None] * (m[None] + a)
+         - 1j * w[:, None, None] * (b + b_lin[None]))
     h = np.zeros((w.size, 6, 6), complex)
-    for n, wn in enumerate(w):
-        z = k - wn**2 * (m + a[n]) - 1j * wn * (b[n] + b_lin)
-        h[n][idx] = np.linalg.inv(z[idx])
+    h[(slice(None), *idx)] = np.linalg.inv(z[(slice(None), *idx)])  # all at once
     return h
 
 
@@ -77,6 +89,8 @@ def excitation_at(system, omega, heading) -> np.ndarray:
     w = np.atleast_1d(np.asarray(omega, float))
     vals = table.at_frequencies(w)
     beta = np.broadcast_to(np.asarray(heading, float), w.shape)
+    table.check(beta, f"case {system.name!r}: wave heading (waves.direction_deg, or rao "
+                      "--heading-deg)")
     if body.axisymmetric:
         return _turned(vals[:, 0], beta - table.heading[0])
     i0, i1, wt = heading_weights(table.heading, beta)
@@ -169,7 +183,7 @@ def decay(system, x0, t, omega_max: float = 40.0, n_omega: int = 40001) -> np.nd
     causal response of Cummins' equation; A, B linear between the database's frequencies,
     constant above its last one). Returns (n_t, 6)."""
     w = np.linspace(1e-6, omega_max, n_omega)
-    a, b = radiation_at(system.case.body.database, w)
+    a, b = radiation(system, w)
     k, b_lin = linearised(system)
     free = system.case.body.free
     ix = np.ix_(free, free)

@@ -114,7 +114,12 @@ def _memory(system, method: str, dt: float, step: float | None, t_end: float):
     """The fixed step [s] and, for a system with a convolution kernel, its Memory."""
     if method not in FIXED:
         return None, None
-    h = dt / math.ceil(dt / step - 1e-9) if step else dt
+    h = fixed_step(dt, step)
+    limit = getattr(system, "memory_step_limit", lambda: None)()
+    if limit is not None and h > limit[0] * (1 + 1e-9):
+        raise CaseError(f"simulation.time_step_s: {h:g} s is too long for the "
+                        f"convolution: {limit[1]}; allowed: at most {limit[0]:.4g} s"
+                        f"{_step_note(dt, step)}")
     kernel_half = (system.memory_kernel(0.5 * h) if hasattr(system, "memory_kernel")
                    else None)
     if kernel_half is None:
@@ -203,7 +208,8 @@ def simulate(system, t_end_s: float | None = None, initial: InitialCondition | N
     stab = stability_analysis(system, case_hash=case_hash) if stab is None else stab
     _warn_output_step(stab, dt)
     if method in FIXED:
-        _check_fixed_step(system, stab, settings.time_step_s or dt, method)
+        _check_fixed_step(system, stab, fixed_step(dt, settings.time_step_s), method,
+                          _step_note(dt, settings.time_step_s))
     y0 = initial_state(system, initial or settings.initial, stab)
     events = system.events(tension_limit_N=tension_limit_N)
     t, y, ev_t, ev_kind, diverged = run(system, y0, t_end, dt, rtol, events, method,
@@ -318,23 +324,57 @@ def _refine_cycle(system, start: np.ndarray, period: float) -> dict:
 STEP_LIMIT = {"RK4": 2.5, "ABM4": 0.9}
 
 
-def _check_fixed_step(system, stab: xr.Dataset, step: float, method: str) -> None:
-    """A fixed step against the fastest eigenvalue (refused where RK4 would be unstable)
-    and the shortest natural period of a motion mode (warned below 20 steps per period;
-    modes living mostly in internal states, e.g. the radiation memory, are not motions)."""
-    lam = np.abs(stab.eigenvalue_real.values + 1j * stab.eigenvalue_imag.values)
-    lam = lam[np.isfinite(lam)]
-    limit = STEP_LIMIT[method]
-    if lam.size and lam.max() * step > limit:
-        raise CaseError(f"simulation.time_step_s: {step:g} s is too long for {method}: the "
-                        f"fastest mode has |lambda| = {lam.max():.4g} 1/s; allowed: at most "
-                        f"{limit / lam.max():.3g} s")
+def fixed_step(dt: float, step: float | None) -> float:
+    """The fixed step [s] of a run with output step ``dt`` and at most ``step``: equal
+    steps that land on every output time."""
+    return dt / math.ceil(dt / step - 1e-9) if step else dt
+
+
+def _step_note(dt: float, step: float | None) -> str:
+    """Where the fixed step came from, when not from ``simulation.time_step_s``."""
+    return "" if step and step <= dt else (" (simulation.time_step_s not given or longer: "
+                                           "the step is the output step)")
+
+
+def _motion_share(system, stab: xr.Dataset) -> np.ndarray:
+    """(equilibrium, mode): the share of each mode in the motion states (positions and
+    velocities over their scales) against internal ones (radiation memory)."""
     motion = np.array([n in system.positions() or n in VELOCITIES
                        for n in system.state_names])
     vec = np.abs(stab.eigenvector_real.values + 1j * stab.eigenvector_imag.values)
     vec = vec / system.state_scales()[None, :, None]
-    share = (np.linalg.norm(vec[:, motion], axis=1)
-             / np.maximum(np.linalg.norm(vec, axis=1), 1e-300))
+    return (np.linalg.norm(vec[:, motion], axis=1)
+            / np.maximum(np.linalg.norm(vec, axis=1), 1e-300))
+
+
+def _fastest(stab: xr.Dataset, share: np.ndarray) -> tuple[float, str]:
+    """|lambda| [1/s] of the fastest mode and what it is (a motion mode by its DOF and
+    natural period, or a pole of the radiation state-space fit)."""
+    lam = np.abs(stab.eigenvalue_real.values + 1j * stab.eigenvalue_imag.values)
+    lam = np.where(np.isfinite(lam), lam, 0.0)
+    k = np.unravel_index(int(np.argmax(lam)), lam.shape)
+    period = float(stab.natural_period.values[k])
+    when = f"natural period {period:.4g} s" if np.isfinite(period) else "not oscillating"
+    if share[k] >= 0.5:
+        what = f"the {stab.mode_dof.values[k]} mode ({when})"
+    else:
+        what = f"an internal mode (a pole of the radiation state-space fit, {when})"
+    return float(lam[k]), what
+
+
+def _check_fixed_step(system, stab: xr.Dataset, step: float, method: str,
+                      note: str = "") -> None:
+    """A fixed step against the fastest eigenvalue (refused where RK4 would be unstable)
+    and the shortest natural period of a motion mode (warned below 20 steps per period;
+    modes living mostly in internal states, e.g. the radiation memory, are not motions)."""
+    share = _motion_share(system, stab)
+    lam, what = _fastest(stab, share) if share.size else (0.0, "")
+    limit = STEP_LIMIT[method]
+    if lam * step > limit:
+        raise CaseError(f"simulation.time_step_s: {step:g} s is too long for {method}: the "
+                        f"fastest mode, {what}, has |lambda| = {lam:.4g} 1/s and {method} "
+                        f"is stable to |lambda| h = {limit:g}; allowed: at most "
+                        f"{limit / lam:.3g} s{note}")
     periods = np.where(share >= 0.5, stab.natural_period.values, np.inf)
     finite = periods[np.isfinite(periods)]
     if finite.size and step > finite.min() / 20.0:

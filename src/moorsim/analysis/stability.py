@@ -64,7 +64,8 @@ def mode_dof(vec: np.ndarray, system) -> str:
 
 def mode_behaviour(lam: complex, dof: str) -> str:
     """Plain name of an unstable mode: fishtailing (oscillatory yaw), galloping (oscillatory
-    sway), an oscillation or a divergence in its dominant DOF."""
+    sway), an oscillation of any other DOF (e.g. an undamped roll mode that round-off
+    makes slightly unstable), or a divergence in its dominant DOF."""
     if lam.imag != 0.0:
         return {"yaw": "fishtailing", "sway": "galloping"}.get(dof, f"{dof} oscillation")
     return f"{dof} divergence"

@@ -26,6 +26,8 @@ from ..errors import CaseError
 
 MAT = ("influenced_dof", "radiating_dof")
 MIRROR = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
+#: the widest gap [rad] between neighbouring database headings that is interpolated
+MAX_HEADING_GAP = 0.5 * np.pi
 
 
 # -- radiation ----------------------------------------------------------------------------
@@ -126,6 +128,46 @@ class HeadingTable:
                            for m in range(flat.shape[1])], axis=-1)
             re = re + 1j * im
         return re.reshape(w.size, self.heading.size, 6)
+
+    def arcs(self) -> list[tuple[float, float]]:
+        """The covered arcs ``(start, end)`` [rad], counter-clockwise from ``start``:
+        runs of headings no more than :data:`MAX_HEADING_GAP` apart (a single heading:
+        an arc of zero width). Empty when the whole circle is covered."""
+        h = self.heading
+        gaps = np.diff(np.concatenate([h, [h[0] + 2.0 * np.pi]]))
+        holes = np.flatnonzero(gaps > MAX_HEADING_GAP + 1e-9)
+        # an arc starts after each hole and ends at the next hole's start
+        return [(float(h[(k + 1) % h.size]), float(h[holes[(i + 1) % holes.size]]))
+                for i, k in enumerate(holes)]
+
+    def covers(self, beta) -> np.ndarray:
+        """True where the relative heading ``beta`` [rad] lies within the tabulated
+        headings (always for an axisymmetric body)."""
+        b = np.atleast_1d(np.asarray(beta, float))
+        arcs = self.arcs()
+        if self.axisymmetric or not arcs:
+            return np.ones(b.shape, bool)
+        out = np.zeros(b.shape, bool)
+        for a0, a1 in arcs:
+            out |= (b - a0 + 1e-9) % (2.0 * np.pi) <= (a1 - a0) % (2.0 * np.pi) + 2e-9
+        return out
+
+    def check(self, beta, what: str) -> None:
+        """CaseError naming ``what`` (the field), the uncovered relative headings
+        ``beta`` [rad] and the covered arcs, unless the table covers all of them."""
+        b = np.atleast_1d(np.asarray(beta, float))
+        bad = b[~self.covers(b)]
+        if not bad.size:
+            return
+        shown = ", ".join(f"{np.degrees(x):.4g}" for x in
+                          np.unique(np.round((bad + np.pi) % (2 * np.pi) - np.pi, 9))[:4])
+        arcs = "; ".join(f"{np.degrees(a0):.4g} to {np.degrees(a1):.4g}" if a1 != a0
+                         else f"{np.degrees(a0):.4g} only" for a0, a1 in self.arcs())
+        raise CaseError(f"{what}: relative wave heading {shown} deg is not covered by the "
+                        f"database's headings (covered: {arcs} deg, counter-clockwise, "
+                        "after mirroring a [0, 180] deg set); allowed: headings within "
+                        "them (not extrapolated), or a database computed at these "
+                        "headings (or hydro.axisymmetric: true for an axisymmetric body)")
 
 
 def heading_weights(heading: np.ndarray, beta) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

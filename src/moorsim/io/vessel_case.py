@@ -71,11 +71,65 @@ def database(spec, source: str) -> xr.Dataset:
     if raw is not None:
         digest.update(str(raw.attrs.get("case_hash", "")).encode())
 
+    label = next(f"hydro.{k}: {getattr(h, k)!r}" for k in ("wamit", "database", "case")
+                 if getattr(h, k))
+
     def compute() -> xr.Dataset:
         ds = raw if raw is not None else _read(files, h)
+        check_database(ds, label, h.kernel_t_max_s, spec.radiation)  # before the derive
         return derive(ds, h.kernel_t_max_s, h.kernel_dt_s, h.state_space_error)
 
-    return cached(f"derived-{digest.hexdigest()[:20]}", True, None, compute)
+    out = cached(f"derived-{digest.hexdigest()[:20]}", True, None, compute)
+    check_database(out, label, h.kernel_t_max_s, spec.radiation)
+    return out
+
+
+def check_database(ds: xr.Dataset, label: str, t_max: float, radiation: str) -> None:
+    """One-line CaseError for a database the time domain cannot use: arrays missing, no
+    way to A_inf, or a frequency grid too coarse for K(t) up to ``t_max`` [s]."""
+    missing = [v for v in ("added_mass", "radiation_damping", "hydrostatic_stiffness")
+               if v not in ds]
+    if missing:
+        raise CaseError(f"{label}: the database has no {', '.join(missing)}; the vessel time "
+                        "domain needs added mass, radiation damping and hydrostatics")
+    _check_added_mass_inf(ds, label)
+    if radiation != "none":
+        _check_kernel_range(ds, label, t_max)
+
+
+def _check_added_mass_inf(ds: xr.Dataset, label: str) -> None:
+    """A_inf needs an ``omega = inf`` row or a finite added mass at every finite
+    frequency (Ogilvie's relation from A(omega) and K(t))."""
+    if "added_mass_inf" in ds and np.all(np.isfinite(ds.added_mass_inf.values)):
+        return  # a derived database
+    w = ds.omega.values.astype(float)
+    a = ds.added_mass.transpose("omega", ...).values
+    direct = np.isinf(w) & np.all(np.isfinite(a.reshape(w.size, -1)), axis=1)
+    finite = np.isfinite(w) & (w > 0)
+    if direct.any() or (finite.any() and np.all(np.isfinite(a[finite]))):
+        return
+    raise CaseError(f"{label}: no infinite-frequency added mass A_inf: the database has no "
+                    "omega = inf row and its finite-frequency added mass has NaN, so "
+                    "Ogilvie's relation cannot derive it; add an omega = inf solve "
+                    "(Capytaine: omega = inf; WAMIT: period 0 in the .1 file) or the added "
+                    "mass at every frequency")
+
+
+def _check_kernel_range(ds: xr.Dataset, label: str, t_max: float) -> None:
+    """K(t) from a frequency step d_omega is resolved only to t = pi/d_omega (the
+    recurrence of the frequency grid): ``hydro.kernel_t_max_s`` beyond it is refused."""
+    w = ds.omega.values.astype(float)
+    w = w[np.isfinite(w) & (w >= 0)]
+    if w.size < 2:
+        return  # derive() names a grid this short
+    d_omega = float(np.max(np.diff(w)))
+    t_res = math.pi / d_omega
+    if t_max > t_res * (1 + 1e-9):
+        raise CaseError(f"hydro.kernel_t_max_s: {t_max:g} s is beyond what the database's "
+                        f"frequencies resolve ({label}: step up to d_omega = {d_omega:.4g} "
+                        f"rad/s gives K(t) only to t = pi/d_omega = {t_res:.4g} s); allowed: "
+                        f"at most {t_res:.4g} s, or a database with frequencies at most "
+                        f"{math.pi / t_max:.4g} rad/s apart")
 
 
 def _read(files: list[Path], h) -> xr.Dataset:

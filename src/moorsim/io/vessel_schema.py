@@ -218,9 +218,11 @@ class VesselCaseSpec(Strict):
     current: CurrentSpec | None = Field(None, description="uniform current (optional)")
     wind: VesselWindSpec | None = Field(None, description="wind (optional)")
     mooring: VesselMooringSpec = Field(default_factory=VesselMooringSpec)
-    radiation: Literal["state-space", "convolution"] = Field(
-        "state-space", description="radiation memory: the state-space fit (fast) or the "
-                                   "direct convolution of K(t) (reference; RK4 only)")
+    radiation: Literal["state-space", "convolution", "none"] = Field(
+        "state-space", description="radiation memory: the state-space fit (fast), the "
+                                   "direct convolution of K(t) (reference; RK4 or ABM4) "
+                                   "or none (A_inf only, no radiation damping: "
+                                   "verification)")
     simulation: VesselSimulationSpec = Field(default_factory=VesselSimulationSpec)
 
     @model_validator(mode="after")

@@ -16,7 +16,7 @@ from .case import SimulationSettings
 from .lines import MooringSystem
 from .waves import WaveComponents
 
-RADIATION_METHODS = ("state-space", "convolution")
+RADIATION_METHODS = ("state-space", "convolution", "none")
 
 
 def skew(r) -> np.ndarray:
@@ -77,7 +77,9 @@ class VesselCase:
 
     ``waves``: the regular components (None: calm water); ``radiation``: one of
     :data:`RADIATION_METHODS` (the state-space fit is the default; ``convolution`` the
-    reference, with the kernel truncated at ``kernel_t_max_s``); ``drift``: ``mean``
+    reference, with the kernel truncated at ``kernel_t_max_s``; ``none``: no memory
+    force, A_inf only and no radiation damping, for verification: the undamped body
+    conserves its energy); ``drift``: ``mean``
     (mean wave drift of each component from the database, if it has one), ``newman``
     (Newman's slowly varying drift from the same coefficients), ``qtf`` (the full
     difference-frequency QTF sum over pairs of components) or ``none``;

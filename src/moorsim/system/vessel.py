@@ -28,6 +28,7 @@ import numpy as np
 from ..conventions import POSITIONS6, VELOCITIES6
 from ..errors import CaseError
 from ..hydro.transfer import (
+    RadiationStateSpace,
     drift_table,
     excitation_table,
     kernel,
@@ -85,16 +86,18 @@ class VesselSystem(BaseSystem):
     def _waves(self, case: VesselCase) -> None:
         """Per-component excitation over the heading grid, computed once."""
         w = case.waves
-        self._xc = self._dc = None
+        self._xc = self._dc = self._qc = None
         if w is None or w.size == 0:
             return
         table = excitation_table(case.body.database, case.body.axisymmetric)
-        if table.heading.size == 1 and not case.body.axisymmetric:
-            spread = np.ptp(np.concatenate([w.direction, [table.heading[0]]]))
-            if spread > 1e-9 or case.hull_loads is not None:
-                raise CaseError(f"case {case.name!r}: the database has one wave heading; "
-                                "set body.axisymmetric: true for a body whose loads do not "
-                                "depend on the heading, or give a database of headings")
+        if table.heading.size == 1 and not case.body.axisymmetric \
+                and case.hull_loads is not None:
+            raise CaseError(f"case {case.name!r}: the database has one wave heading and "
+                            "the vessel turns (a current model); set hydro.axisymmetric: "
+                            "true for a body whose loads do not depend on the heading, or "
+                            "give a database of headings")
+        table.check(w.direction - case.simulation.initial.dpsi_rad,
+                    f"case {case.name!r}: waves.direction_deg")  # at the start heading
         lo, hi = table.omega[0], table.omega[-1]
         out = (w.omega < lo) | (w.omega > hi)
         if out.any():
@@ -300,6 +303,18 @@ class VesselSystem(BaseSystem):
         k[:, :, fixed] = 0.0
         return k
 
+    def memory_step_limit(self) -> tuple[float, str] | None:
+        """The longest fixed step [s] of the convolution and why (None without it): the
+        history holds the velocities once a step, so K(t) is sampled every step and
+        resolves frequencies up to pi/h only; h <= pi / omega_max of the database."""
+        if self.case.radiation != "convolution":
+            return None
+        w = self.case.body.database.omega.values.astype(float)
+        w_max = float(np.max(w[np.isfinite(w)]))
+        return np.pi / w_max, (f"the history samples K(t) once a step, which resolves "
+                               f"frequencies up to pi/h, below the database's highest "
+                               f"frequency omega_max = {w_max:.4g} rad/s")
+
     # -- hooks --------------------------------------------------------------------------
     def time_scale(self, p=None) -> float:
         """1 s: wave-frequency results are given in seconds."""
@@ -326,14 +341,16 @@ class VesselSystem(BaseSystem):
         lines_ok = ms is None or (ms.turret is None and not ms.arrays()["multi"].any())
         wind_off = case.wind_model is None or (case.wind_speed_mps == 0.0
                                                and case.gusts is None)
-        return (self._ss is not None and case.hull_loads is None and wind_off
+        memory_ok = self._ss is not None or case.radiation == "none"
+        return (memory_ok and case.hull_loads is None and wind_off
                 and case.gusts is None and lines_ok and case.drift in DRIFT_MODES)
 
     def _compiled_model(self) -> Model | None:
         """The arrays of :class:`moorsim.system.vessel_kernel.Model` for this case (None:
         the radiation has no well-conditioned modal form)."""
         case, pv = self.case, self.params()
-        modal = modal_radiation(self._ss)
+        modal = modal_radiation(self._ss or RadiationStateSpace(
+            np.zeros((0, 0)), np.zeros((0, 6)), np.zeros((6, 0))))
         if modal is None:
             return None
         steady = self._trim.copy()
