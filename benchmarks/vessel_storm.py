@@ -6,7 +6,7 @@ radiation of order 170), here on 8 catenary legs (the bundled leg, 850 m of 333 
 in 200 m of water, repeated every 45 degrees), in a JONSWAP sea Hs 6 m, Tp 10 s from
 ahead discretised into 200 components, all six DOFs free, RK4 at 0.25 s.
 
-Printed, each measured in this run:
+Printed, each measured in this run (moorsim, its integration and the floor: best of 3):
 * ``moorsim simulate``: the whole analysis a user runs (stability, the 3-hour record at
   the output step, statistics and the frequency-domain check); target >= 5,000x real time;
 * the integration alone (the compiled sweep);
@@ -48,6 +48,7 @@ from moorsim.numerics.memory import _history_sum
 from moorsim.system.vessel import VesselSystem
 
 STEP, T_END, SHORT = 0.25, 10800.0, 600.0
+REPEAT = 3  # best of: moorsim, its integration and the floor
 DATA = Path(moorsim.cases.__file__).parent / "data" / "iea15-semi"
 
 
@@ -72,10 +73,14 @@ def storm_case(directory: Path) -> Path:
     return path
 
 
-def timed(job):
-    t0 = time.perf_counter()
-    out = job()
-    return out, time.perf_counter() - t0
+def timed(job, repeat: int = 1):
+    """(result, best wall time [s] of ``repeat`` calls)."""
+    best = math.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = job()
+        best = min(best, time.perf_counter() - t0)
+    return out, best
 
 
 @numba.njit(cache=True)
@@ -96,7 +101,7 @@ def floor(system: VesselSystem, velocities: np.ndarray) -> float:
     conv = VesselSystem(dataclasses.replace(system.case, radiation="convolution"))
     kh = conv.memory_kernel(0.5 * STEP)
     _convolution_only(kh, velocities[:50], STEP)
-    return timed(lambda: _convolution_only(kh, velocities, STEP))[1]
+    return timed(lambda: _convolution_only(kh, velocities, STEP), REPEAT)[1]
 
 
 def by_hand(system: VesselSystem):
@@ -138,10 +143,10 @@ def main() -> None:
     print(f"case: 8 legs, {system.case.waves.omega.size} components, "
           f"{len(system.state_names)} states; load (database cached) {t_load:.2f} s")
     simulate(system, t_end_s=20.0)  # compiles or loads the cached kernels
-    ds, t_sim = timed(lambda: simulate(system))
+    ds, t_sim = timed(lambda: simulate(system), REPEAT)
     y0 = np.zeros(len(system.state_names))
     step = system.stepper("RK4")
-    states, t_int = timed(lambda: step(0.0, y0, STEP, int(T_END / STEP)))
+    states, t_int = timed(lambda: step(0.0, y0, STEP, int(T_END / STEP)), REPEAT)
     t_floor = floor(system, np.ascontiguousarray(states[:, 6:12]))
     conv = VesselSystem(dataclasses.replace(system.case, radiation="convolution"))
     _, t_conv = timed(lambda: simulate(conv, t_end_s=SHORT))

@@ -19,13 +19,15 @@ def loads6(q, fair, anchor, L, ea, w, cb, out) -> int:
     earth axes, into ``out`` (6,), at state ``q`` = (x, y, z, roll, pitch, yaw) [m, rad];
     ``fair`` (n, 3) in body axes, ``anchor`` (n, 3) earth. Returns the smallest solver
     code (< 0: a line failed or its fairlead is below the seabed: use the reference)."""
-    return loads6_warm(q, fair, anchor, L, ea, w, cb, out, np.zeros((L.size, 2)))
+    return loads6_warm(q, fair, anchor, L, ea, w, cb, out, np.zeros((L.size, 8)))
 
 
 @njit(cache=True, error_model="numpy")
 def loads6_warm(q, fair, anchor, L, ea, w, cb, out, guess) -> int:
-    """:func:`loads6` with a warm start: ``guess`` (n, 2) holds each line's last
-    fairlead (HF, VF) [N] (HF <= 0: none) and is updated with the new solution."""
+    """:func:`loads6` with a warm start: ``guess`` (n, 8) holds each line's last solution
+    (HF, VF [N], XF, ZF [m], the fairlead stiffness d(HF, VF)/d(XF, ZF) row by row
+    [N/m]; HF <= 0: none) and is updated; the start is the last solution moved along
+    its stiffness (a first-order predictor: Newton then needs about one step)."""
     cr, sr = math.cos(q[3]), math.sin(q[3])
     cp, sp = math.cos(q[4]), math.sin(q[4])
     cy, sy = math.cos(q[5]), math.sin(q[5])
@@ -46,11 +48,16 @@ def loads6_warm(q, fair, anchor, L, ea, w, cb, out, guess) -> int:
         zf = pz - anchor[i, 2]
         if zf < min(cb[i], 0.0) or not (math.isfinite(xf) and math.isfinite(zf)):
             return -1
-        code = oriented(xf, zf, L[i], ea[i], w[i], cb[i], r, kk, work, guess[i, 0],
-                        guess[i, 1])
+        g = guess[i]
+        h0, v0 = 0.0, 0.0
+        if g[0] > 0.0:
+            h0 = g[0] + g[4] * (xf - g[2]) + g[5] * (zf - g[3])
+            v0 = g[1] + g[6] * (xf - g[2]) + g[7] * (zf - g[3])
+        code = oriented(xf, zf, L[i], ea[i], w[i], cb[i], r, kk, work, h0, v0)
         if code < 0 or not (math.isfinite(r[0]) and math.isfinite(r[1])):
             return -1
-        guess[i, 0], guess[i, 1] = r[0], r[1]
+        g[0], g[1], g[2], g[3] = r[0], r[1], xf, zf
+        g[4], g[5], g[6], g[7] = kk[0, 0], kk[0, 1], kk[1, 0], kk[1, 1]
         worst = min(worst, code)
         ux, uy = (dx / xf, dy / xf) if xf > 0 else (1.0, 0.0)
         f0, f1, f2 = -r[0] * ux, -r[0] * uy, -r[1]

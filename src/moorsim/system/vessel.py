@@ -366,7 +366,7 @@ class VesselSystem(BaseSystem):
             anchor=a["anchor"] if a else np.zeros((0, 3)),
             length=a["L"] if a else np.zeros(0), ea=a["ea"] if a else np.zeros(0),
             weight=a["w"] if a else np.zeros(0), cb=a["cb"] if a else np.zeros(0),
-            guess=np.zeros((a["L"].size if a else 0, 2)),
+            guess=np.zeros((a["L"].size if a else 0, 8)),
             **modal,
             omega=w.omega if n else np.zeros(0), amp=w.amplitude if n else np.zeros(0),
             wavenumber=w.wavenumber if n else np.zeros(0),

@@ -53,7 +53,7 @@ class Model(NamedTuple):
     ea: np.ndarray           # (nl,) [N]
     weight: np.ndarray       # (nl,) wet weight [N/m]
     cb: np.ndarray           # (nl,) seabed friction
-    guess: np.ndarray        # (nl, 2) each line's last (HF, VF): the warm start
+    guess: np.ndarray        # (nl, 8) each line's last solution: the warm start
     blocks: np.ndarray       # (nb, 4) int: influenced DOF, radiating DOF, start, order
     ss_diag: np.ndarray      # (nr,) modal form: Re of each state's eigenvalue
     ss_off: np.ndarray       # (nr,) +-Im coupling to its partner (0: a real pole)
@@ -97,7 +97,7 @@ def _ramp(t: float, ramp_s: float) -> float:
     return 0.5 * (1.0 - math.cos(math.pi * max(t, 0.0) / ramp_s))
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _earth_loads(m: Model, pos: np.ndarray, f: np.ndarray, lines: np.ndarray) -> int:
     """Spring, steady load and lines (earth axes) turned into body axes, added to ``f``;
     returns the line solver's code (< 0: use the reference)."""
@@ -123,7 +123,7 @@ def _earth_loads(m: Model, pos: np.ndarray, f: np.ndarray, lines: np.ndarray) ->
     return code
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _radiation(m: Model, y: np.ndarray, dy: np.ndarray, mu: np.ndarray) -> None:
     """The state-space memory force ``mu`` and the (modal) radiation states'
     derivatives: each block in real modal form, so O(order) per block."""
@@ -152,7 +152,7 @@ def _to_basis(m: Model, src: np.ndarray, dst: np.ndarray, t: np.ndarray) -> None
             dst[12 + r] = acc
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def rhs(t: float, y: np.ndarray, dy: np.ndarray, m: Model) -> int:
     """The state derivative into ``dy``; returns the line code (< 0: not solved)."""
     f = np.zeros(6)
@@ -182,7 +182,7 @@ def rhs(t: float, y: np.ndarray, dy: np.ndarray, m: Model) -> int:
     return code
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _waves(m: Model, t: float, y: np.ndarray, f: np.ndarray) -> None:
     """Wave excitation and drift added to ``f``: the long-crested sums (one set of
     phases for both) while the phases stay in the exact range of the vector sine, else
@@ -212,7 +212,7 @@ def _waves(m: Model, t: float, y: np.ndarray, f: np.ndarray) -> None:
         f[a] += m.wave_scale * wf[a] + df[a]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _kinematics(m: Model, y: np.ndarray, dy: np.ndarray) -> None:
     """Earth-frame position rates of the body velocities plus the current; held DOFs
     stay put."""
@@ -263,7 +263,8 @@ def rk4_sweep(t0: float, y0: np.ndarray, h: float, n_steps: int, m: Model,
         for i in range(n):
             y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
             finite = finite and math.isfinite(y[i])
-        _to_basis(m, y, out[k], m.ss_t)
+        for i in range(n):  # radiation states modal: restored after the sweep
+            out[k, i] = y[i]
         if not finite:
             return k + 1
     return n_steps
@@ -279,6 +280,7 @@ def compiled_rk4(model: Model, reference, t0: float, y0: np.ndarray, h: float,
     y0 = np.ascontiguousarray(y0, float)
     out = np.empty((n_steps, y0.size))
     done = rk4_sweep(float(t0), y0, float(h), int(n_steps), model, out)
+    _from_modal(model, out[:done])
     if done == n_steps:
         return out
     start = out[done - 1] if done else y0
@@ -287,6 +289,14 @@ def compiled_rk4(model: Model, reference, t0: float, y0: np.ndarray, h: float,
         return out
     out[done:] = rk4(reference, t0 + done * h, start, h, n_steps - done)
     return out
+
+
+def _from_modal(model: Model, states: np.ndarray) -> None:
+    """The sweep's modal radiation states (rows of ``states``) back to the fitted ones,
+    block by block, in place."""
+    for _, _, s0, m in model.blocks:
+        cols = slice(12 + s0, 12 + s0 + m)
+        states[:, cols] = states[:, cols] @ model.ss_t[s0:s0 + m, :m].T
 
 
 def long_crested_tables(omega, amp, direction, xtab, dtab) -> dict:
