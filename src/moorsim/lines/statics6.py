@@ -62,6 +62,34 @@ def mooring_load6(ms: MooringSystem, q) -> np.ndarray:
     return np.concatenate([f.sum(axis=0), np.cross(arm, f).sum(axis=0)])
 
 
+def fairlead_tensions6(ms: MooringSystem, q) -> np.ndarray:
+    """Fairlead tension [N] (n_lines, n) of every line at the n states ``q`` (6, n)
+    (m, rad; earth position and heading of the reference point): the catenaries of all
+    lines at all states in one vectorised solve (multi-segment lines one by one)."""
+    q = np.asarray(q, float).reshape(6, -1)
+    a = ms.arrays()
+    local = a["fair"].copy()
+    if ms.turret is not None:
+        local[:, :2] += np.asarray(ms.turret.position)
+    rot = np.moveaxis(rotation(*q[3:]), -1, 0)  # (n, 3, 3)
+    pos = q[:3].T[:, None, :] + np.einsum("nij,lj->nli", rot, local)  # (n, lines, 3)
+    xf = np.hypot(pos[..., 0] - a["anchor"][:, 0], pos[..., 1] - a["anchor"][:, 1])
+    n, lines = xf.shape
+    hf, vf = np.empty((n, lines)), np.empty((n, lines))
+    single = ~a["multi"]
+    if single.any():
+        lt = {k: np.tile(a[k][single], n) for k in ("L", "ea", "w", "cb", "names")}
+        cat = catenary(xf[:, single].ravel(), (pos[..., 2] - a["anchor"][:, 2])[:, single]
+                       .ravel(), lt["L"], lt["ea"], lt["w"], lt["cb"], names=lt["names"])
+        hf[:, single] = cat.HF.reshape(n, -1)
+        vf[:, single] = cat.VF.reshape(n, -1)
+    for k in range(n):
+        for i in np.flatnonzero(a["multi"]):
+            h, v = _fairlead_forces(ms, xf[k], pos[k, :, 2])
+            hf[k, i], vf[k, i] = h[i], v[i]
+    return np.hypot(hf, vf).T
+
+
 def _fairlead_forces(ms: MooringSystem, xf: np.ndarray,
                      z_fair: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Horizontal (along anchor -> fairlead) and vertical (up) fairlead tensions HF, VF [N]

@@ -36,7 +36,7 @@ from ..hydro.transfer import (
     radiation_state_space,
 )
 from ..lines.loads6_kernel import loads6
-from ..lines.statics6 import mooring_load6
+from ..lines.statics6 import fairlead_tensions6, mooring_load6
 from ..model.floating import VesselCase
 from ..numerics.jacobian import central_jacobian
 from ..physics.wave_loads import drift, excitation, qtf_drift
@@ -405,12 +405,28 @@ class VesselSystem(BaseSystem):
         return [Guess(np.zeros(len(self.state_names)))]
 
     def outputs(self, y, p=None) -> dict[str, Output]:
-        """The horizontal positions over the length scale (the wave elevation, which
-        depends on time, is in :meth:`time_outputs`)."""
-        y = np.asarray(y, float)
+        """The horizontal positions over the length scale and, on lines, the fairlead
+        tension of each line [N] (dim ``line``), the largest and its utilisation (the
+        wave elevation, which depends on time, is in :meth:`time_outputs`)."""
+        y = np.real(np.asarray(y, float))
         out = {"x_L": Output(y[0] / self.length_m, "1", "x over the length scale"),
                "y_L": Output(y[1] / self.length_m, "1", "y over the length scale")}
+        ms = self.case.mooring
+        if ms is None:
+            return out
+        ten = fairlead_tensions6(ms, y[:6].reshape(6, -1))
+        ten = ten.reshape((ten.shape[0],) + y.shape[1:])
+        mbl = ms.arrays()["mbl"].reshape((-1,) + (1,) * (ten.ndim - 1))
+        out.update(fairlead_tension=Output(ten, "N", "fairlead tension of each line", "line"),
+                   tension=Output(ten.max(axis=0), "N", "largest fairlead tension"),
+                   utilisation=Output(np.max(ten / mbl, axis=0), "1",
+                                      "largest fairlead tension / MBL"))
         return out
+
+    def output_coords(self) -> dict[str, list[str]]:
+        """The lines' names (the ``line`` dimension of the tensions)."""
+        ms = self.case.mooring
+        return {} if ms is None else {"line": [str(n) for n in ms.arrays()["names"]]}
 
     def time_outputs(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
         """Wave elevation along a run: at the body (its earth position) and at the case's
