@@ -135,3 +135,17 @@ def test_full_qtf_drift(semi):
         case, waves=waves, drift="qtf", body=dataclasses.replace(case.body, database=db)))
     assert system.stepper("RK4") is not None
     assert _compare(system, _start(system)) < 1e-9
+
+
+def test_without_radiation(semi):
+    system = VesselSystem(dataclasses.replace(semi.case, radiation="none"))
+    assert len(system.state_names) == 12
+    assert _compare(system, _start(system)) < 1e-9
+
+
+def test_wave_drift_damping(semi):
+    case = dataclasses.replace(_with_drift(semi.case), drift="newman", drift_damping=True,
+                               current_speed_mps=0.5)
+    system = VesselSystem(case)
+    assert system.stepper("RK4") is not None and system._wdd is not None
+    assert _compare(system, _start(system)) < 1e-9

@@ -297,3 +297,28 @@ def qtf_table(ds: xr.Dataset, axisymmetric: bool = False) -> QtfTable | None:
     n, m = w.size, q.sizes["qtf_direction"]
     b, v = _full_circle(q.qtf_direction.values, q.values.reshape(n * n, m, 6), MIRROR)
     return QtfTable(w, b, v.reshape(n, n, b.size, 6), axisymmetric)
+
+
+def drift_derivatives(table: HeadingTable) -> tuple[HeadingTable, HeadingTable]:
+    """The mean drift coefficients' derivatives over frequency [N s/m^2 per rad] and
+    heading [N/m^2 per rad], as tables on the same grid (central differences; periodic
+    in heading). An axisymmetric body's heading derivative is its one heading's values
+    turned a quarter turn (the horizontal force and the roll-pitch moment rotate with the
+    heading), so turning it onto a heading gives the derivative there."""
+    d_omega = np.gradient(table.values, table.omega, axis=0)
+    if table.axisymmetric or table.heading.size == 1:
+        v = table.values
+        quarter = np.zeros_like(v)
+        if table.axisymmetric:
+            quarter[..., 0], quarter[..., 1] = -v[..., 1], v[..., 0]
+            quarter[..., 3], quarter[..., 4] = -v[..., 4], v[..., 3]
+        d_heading = quarter
+    else:
+        h = table.heading
+        up = np.roll(table.values, -1, axis=1)
+        down = np.roll(table.values, 1, axis=1)
+        span = np.roll(h, -1) - np.roll(h, 1)
+        span = np.where(span <= 0, span + 2 * np.pi, span)
+        d_heading = (up - down) / span[None, :, None]
+    return (HeadingTable(table.omega, table.heading, d_omega, table.axisymmetric),
+            HeadingTable(table.omega, table.heading, d_heading, table.axisymmetric))

@@ -240,6 +240,7 @@ def to_vessel(spec: VesselCaseSpec, source: str) -> VesselCase:
     return VesselCase(spec.name, body_of(spec, db), waves_of(spec, db), spec.radiation,
                       spec.hydro.kernel_t_max_s,
                       drift=spec.waves.drift if spec.waves else "mean",
+                      drift_damping=bool(spec.waves.drift_damping) if spec.waves else False,
                       mooring=lines, trim=m.trim,
                       mooring_stiffness=_diag(m.stiffness),
                       current_speed_mps=_speed(c.speed_mps, c.speed_kn) if c else 0.0,

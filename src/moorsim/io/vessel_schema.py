@@ -123,6 +123,10 @@ class WavesSpec(Strict):
         "mean", description="wave drift: the mean of the database's mean drift "
                             "coefficients, Newman's slowly varying drift from them, the "
                             "full difference-frequency QTF (WAMIT .12d), or none")
+    drift_damping: bool = Field(
+        False, description="wave drift damping from the mean drift coefficients (Aranha "
+                           "1994, deep water): the drift force's change with the body's "
+                           "horizontal velocity relative to the water")
     point_m: Annotated[list[Finite], Field(min_length=2, max_length=2)] | None = Field(
         None, description="earth (x, y) [m] where the wave elevation is also output")
 

@@ -83,6 +83,8 @@ class VesselCase:
     (mean wave drift of each component from the database, if it has one), ``newman``
     (Newman's slowly varying drift from the same coefficients), ``qtf`` (the full
     difference-frequency QTF sum over pairs of components) or ``none``;
+    ``drift_damping``: wave drift damping from the mean drift coefficients (Aranha 1994,
+    deep water) on the body's horizontal velocity relative to the water;
     ``mooring``: catenary lines (6-DOF fairlead loads of the quasi-static line engine) or
     None; ``trim``: their vertical load and roll and pitch moments at rest are balanced
     by ballast (constant), so the body floats at rest where the database was computed;
@@ -101,6 +103,7 @@ class VesselCase:
     radiation: str = "state-space"
     kernel_t_max_s: float | None = None
     drift: str = "mean"
+    drift_damping: bool = False
     mooring: MooringSystem | None = None
     trim: bool = True
     mooring_stiffness: np.ndarray = field(default_factory=lambda: np.zeros((6, 6)))

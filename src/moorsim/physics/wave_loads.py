@@ -316,3 +316,34 @@ def qtf_drift(t: float, x: float, y: float, psi: float, omega, amp, k, beta, pha
     else:
         out = _pairs_by_heading(table, heading, rel, axisymmetric, zr, zi)
     return out * ramp * ramp
+
+
+# -- wave drift damping ---------------------------------------------------------------------
+@numba.njit(cache=True)
+def drift_damping(psi: float, omega, amp, beta, table, d_omega, d_beta, heading,
+                  axisymmetric: bool, g: float, out) -> None:
+    """Wave drift damping (Aranha 1994, deep water) into ``out`` (6, 2): the drift
+    force's change per body velocity ``(u, v)`` relative to the water (body axes), so that
+    the load is ``-out @ (u, v)``. Per component at the relative heading ``b``,
+    ``B_u = a^2 (omega/g) [4 cos b T + omega cos b dT/domega - 2 sin b dT/db]`` and
+    ``B_v = a^2 (omega/g) [4 sin b T + omega sin b dT/domega + 2 cos b dT/db]`` (the
+    same with the velocity's direction turned a quarter), ``T`` the mean drift
+    coefficients (``table``) and their derivatives (``d_omega``, ``d_beta``), all
+    (n, n_heading, 6) at the components."""
+    for a in range(6):
+        out[a, 0] = 0.0
+        out[a, 1] = 0.0
+    t = np.zeros(6)
+    tw = np.zeros(6)
+    tb = np.zeros(6)
+    brk = np.array([np.nan, 0.0, 0.0, 0.0, 1.0, 0.0])
+    for j in range(omega.size):
+        rel = beta[j] - psi
+        _at_heading(table, j, heading, rel, axisymmetric, t, brk)
+        _at_heading(d_omega, j, heading, rel, axisymmetric, tw, brk)
+        _at_heading(d_beta, j, heading, rel, axisymmetric, tb, brk)
+        c, s = math.cos(rel), math.sin(rel)
+        f = amp[j] * amp[j] * omega[j] / g
+        for a in range(6):
+            out[a, 0] += f * (4.0 * c * t[a] + omega[j] * c * tw[a] - 2.0 * s * tb[a])
+            out[a, 1] += f * (4.0 * s * t[a] + omega[j] * s * tw[a] + 2.0 * c * tb[a])

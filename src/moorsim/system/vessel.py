@@ -29,6 +29,7 @@ from ..conventions import POSITIONS6, VELOCITIES6
 from ..errors import CaseError
 from ..hydro.transfer import (
     RadiationStateSpace,
+    drift_derivatives,
     drift_table,
     excitation_table,
     kernel,
@@ -39,7 +40,7 @@ from ..lines.loads6_kernel import loads6
 from ..lines.statics6 import fairlead_tensions6, mooring_load6
 from ..model.floating import VesselCase
 from ..numerics.jacobian import central_jacobian
-from ..physics.wave_loads import drift, excitation, qtf_drift
+from ..physics.wave_loads import drift, drift_damping, excitation, qtf_drift
 from .base import BaseSystem, Guess, Output
 from .vessel_kernel import (
     DRIFT_MODES,
@@ -86,7 +87,7 @@ class VesselSystem(BaseSystem):
     def _waves(self, case: VesselCase) -> None:
         """Per-component excitation over the heading grid, computed once."""
         w = case.waves
-        self._xc = self._dc = self._qc = None
+        self._xc = self._dc = self._qc = self._wdd = None
         if w is None or w.size == 0:
             return
         table = excitation_table(case.body.database, case.body.axisymmetric)
@@ -119,6 +120,20 @@ class VesselSystem(BaseSystem):
                 self._one_heading(case, dt.heading, "mean drift coefficients")
                 self._dheading = dt.heading
                 self._dc = np.ascontiguousarray(dt.at_frequencies(w.omega))
+                self._damping_tables(case, dt)
+        if case.drift_damping and self._wdd is None:
+            raise CaseError(f"case {case.name!r}: waves.drift_damping needs the mean drift "
+                            "coefficients (drift_force) and waves.drift mean or newman")
+
+    def _damping_tables(self, case: VesselCase, dt) -> None:
+        """The mean drift coefficients and their frequency and heading derivatives at the
+        components, for the wave drift damping."""
+        if not case.drift_damping:
+            return
+        dw, db = drift_derivatives(dt)
+        w = case.waves.omega
+        self._wdd = (self._dc, np.ascontiguousarray(dw.at_frequencies(w)),
+                     np.ascontiguousarray(db.at_frequencies(w)))
 
     def _qtf(self, case: VesselCase) -> None:
         """The QTF at every pair of components (n, n, n_heading, 6), computed once; its
@@ -243,10 +258,22 @@ class VesselSystem(BaseSystem):
         f += self._horizontal(pos, pv) + self._current_wind(t, nu, pos[5], pv)
         if pv["wave_scale"] != 0.0:
             f += pv["wave_scale"] * self.wave_force(t, pos[0], pos[1], pos[5])
+        if self._wdd is not None:  # on the velocity relative to the water, also at rest
+            f -= self.drift_damping(pos[5]) @ nu[:2]
         if self._xc is not None and self._dc is not None:  # also in calm-water residuals:
             f += self._mean_drift(pos) if pv["wave_scale"] == 0.0 else self.drift_force(
                 t, pos[0], pos[1], pos[5])  # the mean drift sets the mean position
         return f
+
+    def drift_damping(self, psi: float) -> np.ndarray:
+        """The wave drift damping (6, 2) [N s/m, N m s/m] at heading ``psi`` [rad]: load
+        ``-B @ (u, v)`` (:func:`moorsim.physics.wave_loads.drift_damping`)."""
+        out = np.zeros((6, 2))
+        w = self.case.waves
+        drift_damping(float(psi), w.omega, w.amplitude, w.direction, *self._wdd,
+                      self._dheading, self.case.body.axisymmetric,
+                      float(self.case.body.database.attrs.get("g", 9.80665)), out)
+        return out
 
     def _mean_drift(self, pos: np.ndarray) -> np.ndarray:
         """The mean drift at the heading of ``pos`` (the equilibrium's steady load)."""
@@ -377,6 +404,11 @@ class VesselSystem(BaseSystem):
             dtab=self._dc if self._dc is not None else empty3,
             dheading=self._dheading if self._dc is not None else np.zeros(1),
             qtab=self._qc if self._qc is not None else np.zeros((0, 0, 1, 6), complex),
+            wdd=self._wdd is not None,
+            dtab_w=self._wdd[1] if self._wdd is not None else empty3,
+            dtab_b=self._wdd[2] if self._wdd is not None else empty3,
+            wdd_b=np.zeros((6, 2)),
+            g=float(case.body.database.attrs.get("g", 9.80665)),
             axisymmetric=bool(case.body.axisymmetric),
             drift_mode=DRIFT_MODES[case.drift] if self._dc is not None else 0,
             ramp_s=float(w.ramp_s) if n else 0.0, wave_scale=float(pv["wave_scale"]),

@@ -5,13 +5,13 @@ step rather than the Python call overhead of every load.
 
 Covered: rigid-body and A_inf inertia with held DOFs, hydrostatics, linear and quadratic
 viscous damping, the horizontal rigid-body terms, the block-diagonal radiation state
-space, first-order wave excitation and wave drift (mean, Newman, full QTF) at the instantaneous
-heading and position (:mod:`moorsim.physics.wave_loads`), the ramp, single-segment
-catenary lines (:func:`moorsim.lines.loads6_kernel.loads6`), the linear mooring spring,
-the steady load, and the current's kinematics. Not covered (the reference path runs):
-large-drift current loads, wind and gusts, multi-segment or turret moorings, the
-convolution. A step whose line cannot be solved by the compiled catenary is handed back
-to the reference (which names the line).
+space, first-order wave excitation, wave drift (mean, Newman, full QTF) and wave drift
+damping at the instantaneous heading and position (:mod:`moorsim.physics.wave_loads`),
+the ramp, single-segment catenary lines (:func:`moorsim.lines.loads6_kernel.loads6`),
+the linear mooring spring, the steady load, and the current's kinematics. Not covered
+(the reference path runs): large-drift current loads, wind and gusts, multi-segment or
+turret moorings, the convolution. A step whose line cannot be solved by the compiled
+catenary is handed back to the reference (which names the line).
 """
 
 from __future__ import annotations
@@ -26,6 +26,7 @@ from ..lines.loads6_kernel import loads6_warm
 from ..numerics.trig import LIMIT
 from ..physics.wave_loads import (
     drift,
+    drift_damping,
     drift_long_crested,
     excitation,
     excitation_long_crested,
@@ -72,6 +73,11 @@ class Model(NamedTuple):
     dtab: np.ndarray         # (n, nhd, 6) mean drift per component
     dheading: np.ndarray     # (nhd,)
     qtab: np.ndarray         # (n, n, nhd, 6) complex QTF at the component pairs (qtf)
+    wdd: bool                # wave drift damping (Aranha) from dtab and the two below
+    dtab_w: np.ndarray       # (n, nhd, 6) d(mean drift)/d(omega) per component
+    dtab_b: np.ndarray       # (n, nhd, 6) d(mean drift)/d(heading)
+    wdd_b: np.ndarray        # (6, 2) scratch: the damping
+    g: float                 # [m/s^2]
     axisymmetric: bool
     drift_mode: int          # 0 none, 1 mean, 2 newman, 3 full QTF
     ramp_s: float
@@ -171,6 +177,11 @@ def rhs(t: float, y: np.ndarray, dy: np.ndarray, m: Model) -> int:
     code = _earth_loads(m, y[:6], f, lines)
     if m.omega.size and m.wave_scale != 0.0:
         _waves(m, t, y, f)
+    if m.wdd:
+        drift_damping(y[5], m.omega, m.amp, m.direction, m.dtab, m.dtab_w, m.dtab_b,
+                      m.dheading, m.axisymmetric, m.g, m.wdd_b)
+        for a in range(6):
+            f[a] -= m.wdd_b[a, 0] * y[6] + m.wdd_b[a, 1] * y[7]
     _kinematics(m, y, dy)
     for a in range(6):
         dy[6 + a] = 0.0
