@@ -45,19 +45,23 @@ def _vessel(spec: TurretCaseSpec) -> HullInertia:
 
 
 def _current_model(spec: TurretCaseSpec):
-    h, c = spec.hull, spec.current_model
+    return current_model_of(spec.hull, spec.current_model, spec.water_density_kgpm3)
+
+
+def current_model_of(h, c, rho: float):
+    """The large-drift current model of ``c`` (a :class:`CurrentModelSpec`) for a hull
+    ``h`` with ``length_m``, ``beam_m``, ``draft_m``, ``block_coefficient`` in water of
+    density ``rho`` [kg/m^3]."""
     if c.model == "crossflow-strip":
         return CrossFlowStripModel(h.length_m, h.beam_m, h.draft_m, h.block_coefficient,
-                                   c.wetted_area_m2, c.cross_flow_cy, c.lift,
-                                   spec.water_density_kgpm3)
+                                   c.wetted_area_m2, c.cross_flow_cy, c.lift, rho)
     if c.model == "derivatives":
         return DerivativeCurrentModel(h.length_m, *(
             ForceExpansion(tuple(Monomial(parse_key(k, f"current_model.{name}.{k}"), float(v))
                                  for k, v in terms.items()))
             for name, terms in (("X", c.X), ("Y", c.Y), ("N", c.N))))
     return LeiteCurrentModel(h.length_m, h.beam_m, h.draft_m, h.block_coefficient,
-                             c.wetted_area_m2, c.cross_flow_cy, c.cross_flow_lever_L,
-                             spec.water_density_kgpm3)
+                             c.wetted_area_m2, c.cross_flow_cy, c.cross_flow_lever_L, rho)
 
 
 def _current_speed(spec: TurretCaseSpec) -> float:

@@ -235,7 +235,7 @@ def to_vessel(spec: VesselCaseSpec, source: str) -> VesselCase:
 
         gust = gusts(wind.spectrum, wind.speed_mps, wind.n_components, *wind.f_range_hz,
                      wind.seed, wind.height_m)
-    from .turret_case import wind_model
+    from .turret_case import current_model_of, wind_model
 
     return VesselCase(spec.name, body_of(spec, db), waves_of(spec, db), spec.radiation,
                       spec.hydro.kernel_t_max_s,
@@ -247,6 +247,9 @@ def to_vessel(spec: VesselCaseSpec, source: str) -> VesselCase:
                       current_direction_rad=_angle(c.direction_deg, c.direction_rad) if c
                       else 0.0,
                       wind_model=wind_model(wind, wind.hull_length_m) if wind else None,
+                      hull_loads=(current_model_of(spec.current_model, spec.current_model,
+                                                   float(db.attrs.get("rho", 1025.0)))
+                                  if spec.current_model else None),
                       wind_speed_mps=wind.speed_mps if wind else 0.0,
                       wind_direction_rad=math.radians(wind.direction_deg) if wind else 0.0,
                       gusts=gust,

@@ -8,8 +8,8 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from .mooring_schema import LineTypeSpec, MooringLineSpec
-from .schema import CurrentSpec, NonNegative, Positive, Strict
-from .turret_schema import TurretWindSpec
+from .schema import CurrentSpec, Fraction, HullLength, NonNegative, Positive, Strict
+from .turret_schema import CurrentModelSpec, TurretWindSpec
 
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 Dof = Literal["surge", "sway", "heave", "roll", "pitch", "yaw"]
@@ -159,6 +159,17 @@ class VesselWindSpec(TurretWindSpec):
     seed: Annotated[int, Field(ge=0)] = Field(2, description="seed of the gust phases")
 
 
+class VesselCurrentModelSpec(CurrentModelSpec):
+    """Large-drift current loads on surge, sway and yaw from the velocity relative to the
+    water (the low-frequency damping the radiation does not give), with the hull
+    particulars the model needs."""
+
+    length_m: HullLength = Field(description="waterline length L [m]")
+    beam_m: HullLength = Field(description="beam B [m]")
+    draft_m: HullLength = Field(description="draft T [m]")
+    block_coefficient: Fraction = Field(0.8, description="block coefficient C_B [-]")
+
+
 class VesselMooringSpec(Strict):
     """Moorings: catenary lines (the line engine, quasi-static, 6-DOF fairlead loads)
     and/or linear springs about the earth origin (horizontal) and rest (vertical)."""
@@ -220,6 +231,9 @@ class VesselCaseSpec(Strict):
     body: BodySpec
     waves: WavesSpec | None = Field(None, description="the sea (none: calm water)")
     current: CurrentSpec | None = Field(None, description="uniform current (optional)")
+    current_model: VesselCurrentModelSpec | None = Field(
+        None, description="large-drift current loads on the relative velocity (optional; "
+                          "with or without a current they damp the slow motions)")
     wind: VesselWindSpec | None = Field(None, description="wind (optional)")
     mooring: VesselMooringSpec = Field(default_factory=VesselMooringSpec)
     radiation: Literal["state-space", "convolution", "none"] = Field(
