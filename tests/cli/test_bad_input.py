@@ -583,3 +583,49 @@ def test_a_vessel_time_step_beyond_its_limit_is_one_line(tmp_path, case, sets, f
     line = refused("simulate", case, *args, "--t-end", "10", "-o", str(tmp_path / "o.nc"))
     for fragment in fragments:
         assert fragment in line, line
+
+
+# ------------------------------------------------------------------ jetty lines, fenders
+
+
+def _jetty_case(tmp_path: Path, change) -> str:
+    """``iea15-semi-decay`` with the made-up jetty of tests/unit/test_shore_mooring.py,
+    changed by ``change(mooring)``."""
+    from tests.unit.test_shore_mooring import semi_jetty
+
+    raw = semi_jetty()
+    change(raw["mooring"])
+    return case_file(tmp_path, "case.yaml", yaml.safe_dump(raw, sort_keys=False))
+
+
+def _line(key, value):
+    def change(m):
+        m["jetty_lines"][0][key] = value
+    return change
+
+
+def _fender(key, value):
+    def change(m):
+        m["fenders"][1][key] = value
+    return change
+
+
+@pytest.mark.parametrize(("change", "fragments"), [
+    # a bollard inside the hull's box at rest (|x| < L/2, |y| < the chocks' largest |y|)
+    (_line("bollard_m", [10.0, 20.0, 5.0]),
+     ["mooring.jetty_lines.0.bollard_m", "[10.0, 20.0, 5.0]", "inside the hull",
+      "allowed: outside"]),
+    (_line("bollard_m", [40.0, 35.0, 10.0]), ["coincides with its chock", "0.1 m"]),
+    # a load curve that is not monotonic
+    (_line("wire", {"table": [[0.005, 2e5], [0.01, 1e5]]}),
+     ["jetty_lines.0.wire", "not monotonic at row 1", "strictly increasing"]),
+    (_line("wire", {"polynomial_N": [1e7, -1e8]}),
+     ["jetty_lines.0", "polynomial_N", "not monotonic", "twice the MBL"]),
+    # a fender with negative stiffness, an MBL of zero
+    (_fender("stiffness_Npm", -1e6), ["fenders.1.stiffness_Npm", "-1000000", "greater than 0"]),
+    (_line("mbl_N", 0.0), ["jetty_lines.0.mbl_N", "0.0", "greater than 0"]),
+])
+def test_bad_jetty_lines_and_fenders_are_one_line(tmp_path, change, fragments):
+    line = refused("statics", _jetty_case(tmp_path, change))
+    for fragment in fragments:
+        assert fragment in line, line

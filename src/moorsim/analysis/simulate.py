@@ -268,6 +268,9 @@ def _statistics(system, ds: xr.Dataset, stab: xr.Dataset, skip_s: float,
         elif name == "fairlead_tension":
             for k, line in enumerate(ds[var.dims[0]].values):
                 channels[f"tension_{line}"] = var.values[k]
+        elif name in ("jetty_tension", "fender_force"):  # jetty_tension_<line>, ...
+            for k, item in enumerate(ds[var.dims[0]].values):
+                channels[f"{name}_{item}"] = var.values[k]
     if t[-1] - t[0] <= skip_s or t.size < 32:
         return xr.Dataset(attrs={"verdict": "too short for statistics",
                                  "verdict_message": diverged or "run too short"})

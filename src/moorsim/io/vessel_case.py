@@ -4,6 +4,7 @@ cached by the contents of its source files), the rigid body, the sea and the res
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import math
@@ -19,7 +20,9 @@ from ..hydro.panel import cached
 from ..hydro.pipeline import derive
 from ..model.case import InitialCondition, SimulationSettings
 from ..model.floating import FloatingBody, VesselCase
+from ..model.shore import Fender, JettyLine, LoadCurve, ShoreMooring, shore_arrays
 from ..physics import waves as wv
+from ..physics.shore import branch_tension, unstretched_length
 from .casefile import _angle, _speed
 from .vessel_schema import DOF_NAMES, VesselCaseSpec
 
@@ -206,6 +209,61 @@ def waves_of(spec: VesselCaseSpec, db: xr.Dataset):
                         w.spreading_s, w.n_directions, w.discretisation, depth, g, w.ramp_s)
 
 
+def _curve(spec, of: str | None = None) -> LoadCurve:
+    """A :class:`LoadCurve` of a curve spec (a table gets its (0, 0) row)."""
+    if getattr(spec, "polynomial_N", None) is not None:
+        return LoadCurve(coefficients=tuple(spec.polynomial_N), of=of or spec.of)
+    rows = [list(r) for r in spec.table]
+    if rows[0][0] > 0.0:
+        rows = [[0.0, 0.0], *rows]
+    return LoadCurve(x=tuple(r[0] for r in rows), tension_N=tuple(r[1] for r in rows),
+                     of=of or spec.of)
+
+
+def _jetty_line(k: int, ln) -> JettyLine:
+    """One jetty line; its unstretched length from the pretension at rest when given."""
+    tail_l = ln.tail.length_m if ln.tail else 0.0
+    base = JettyLine(ln.name, tuple(ln.chock_m), tuple(ln.bollard_m),
+                     ln.length_m or 2.0 * tail_l + 1.0, _curve(ln.wire), ln.mbl_N,
+                     ln.n_parallel, _curve(ln.tail.curve) if ln.tail else None, tail_l,
+                     ln.role, ln.pretension_N)
+    if ln.length_m is not None:
+        return base
+    where = f"mooring.jetty_lines.{k}.pretension_N"
+    d0 = float(np.linalg.norm(np.subtract(ln.bollard_m, ln.chock_m)))
+    if d0 <= tail_l:
+        raise CaseError(f"{where}: the chock-bollard distance at rest {d0:.4g} m is not "
+                        f"longer than the tail ({tail_l:g} m); allowed: a tail shorter "
+                        "than the distance")
+
+    def tension_at(length: float) -> float:
+        a = shore_arrays((dataclasses.replace(base, length_m=length),), ())
+        return ln.n_parallel * branch_tension(a, a["wire"][0], a["tail"][0], d0 - length)[0]
+
+    try:
+        length = unstretched_length(d0, ln.pretension_N, tension_at,
+                                    tail_l + 1e-9 * (d0 - tail_l))
+    except ValueError as err:
+        raise CaseError(f"{where}: {err}; allowed: a smaller pretension") from None
+    return dataclasses.replace(base, length_m=length)
+
+
+def shore_of(m) -> ShoreMooring | None:
+    """The jetty lines and fenders of a ``mooring`` section (None: neither)."""
+    if not m.jetty_lines and not m.fenders:
+        return None
+    fenders = []
+    for f in m.fenders:
+        n = np.asarray(f.panel_normal, float)
+        curve = (LoadCurve(coefficients=(f.stiffness_Npm,), of="elongation")
+                 if f.stiffness_Npm is not None else _curve(f, "elongation"))
+        fenders.append(Fender(f.name, tuple(f.contact_m), tuple(f.panel_point_m),
+                              tuple(n / np.linalg.norm(n)), curve, f.friction,
+                              f.slip_velocity_mps))
+    return ShoreMooring(tuple(_jetty_line(k, ln) for k, ln in enumerate(m.jetty_lines)),
+                        tuple(fenders))
+
+
 def to_vessel(spec: VesselCaseSpec, source: str) -> VesselCase:
     """The frozen model of a vessel case."""
     db = database(spec, source)
@@ -241,7 +299,7 @@ def to_vessel(spec: VesselCaseSpec, source: str) -> VesselCase:
                       spec.hydro.kernel_t_max_s,
                       drift=spec.waves.drift if spec.waves else "mean",
                       drift_damping=bool(spec.waves.drift_damping) if spec.waves else False,
-                      mooring=lines, trim=m.trim,
+                      mooring=lines, shore=shore_of(m), trim=m.trim,
                       mooring_stiffness=_diag(m.stiffness),
                       current_speed_mps=_speed(c.speed_mps, c.speed_kn) if c else 0.0,
                       current_direction_rad=_angle(c.direction_deg, c.direction_rad) if c

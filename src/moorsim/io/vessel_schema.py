@@ -8,13 +8,25 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from .mooring_schema import LineTypeSpec, MooringLineSpec
-from .schema import CurrentSpec, Fraction, HullLength, NonNegative, Positive, Strict
+from .schema import (
+    Coordinate,
+    CurrentSpec,
+    Fraction,
+    Friction,
+    HullLength,
+    NonNegative,
+    Positive,
+    Strict,
+)
 from .turret_schema import CurrentModelSpec, TurretWindSpec
 
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 Dof = Literal["surge", "sway", "heave", "roll", "pitch", "yaw"]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 Vector3 = Annotated[list[Finite], Field(min_length=3, max_length=3)]
+Point3 = Annotated[list[Coordinate], Field(min_length=3, max_length=3)]
+Row = Annotated[list[NonNegative], Field(min_length=2, max_length=2)]
+MAX_PARALLEL = 20
 
 
 class HydroSourceSpec(Strict):
@@ -170,6 +182,143 @@ class VesselCurrentModelSpec(CurrentModelSpec):
     block_coefficient: Fraction = Field(0.8, description="block coefficient C_B [-]")
 
 
+def _increasing(rows: list[list[float]], what: str) -> None:
+    """Refuse a table whose abscissa or tension does not increase strictly, or that has
+    a tension at zero (a jump at slack)."""
+    x = [r[0] for r in rows]
+    t = [r[1] for r in rows]
+    for k in range(1, len(rows)):
+        if not (x[k] > x[k - 1] and t[k] > t[k - 1]):
+            raise ValueError(f"{what} is not monotonic at row {k} ({x[k - 1]:g}, "
+                             f"{t[k - 1]:g}) -> ({x[k]:g}, {t[k]:g}); allowed: both "
+                             "columns strictly increasing")
+    if x[0] == 0.0 and t[0] != 0.0:
+        raise ValueError(f"{what} starts at ({x[0]:g}, {t[0]:g}); allowed: zero tension "
+                         "at zero elongation (no jump at slack)")
+
+
+class LoadCurveSpec(Strict):
+    """A load-elongation curve of one wire or tail: a table or a polynomial, in strain
+    or in elongation; zero tension below zero elongation (slack, no compression)."""
+
+    table: Annotated[list[Row], Field(min_length=1, max_length=200)] | None = Field(
+        None, description="rows (x, tension [N]), x the strain [-] or elongation [m] "
+                          "(see of), both strictly increasing, >= 0; piecewise linear, "
+                          "from (0, 0) (added before a first x > 0), the last segment "
+                          "extended")
+    polynomial_N: Annotated[list[Finite], Field(min_length=1, max_length=6)] | None = Field(
+        None, description="coefficients c1..cn of T = sum_k c_k x^k, k >= 1 [N] (x the "
+                          "strain, or the elongation in m: c_k in N/m^k); T must "
+                          "increase with x up to twice the MBL")
+    of: Literal["strain", "elongation"] = Field(
+        "strain", description="x of the curve: strain [-] of the element's unstretched "
+                              "length, or elongation [m]")
+
+    @model_validator(mode="after")
+    def _one(self) -> LoadCurveSpec:
+        if (self.table is None) == (self.polynomial_N is None):
+            raise ValueError("give one of table, polynomial_N")
+        if self.table is not None:
+            _increasing(self.table, "table")
+        return self
+
+    def check_polynomial(self, mbl_n: float, where: str) -> None:
+        """Refuse a polynomial whose tension does not rise from 0 to twice ``mbl_n``
+        [N] (within 100 % strain or 100 m)."""
+        if self.polynomial_N is None:
+            return
+        import numpy as np
+
+        c = np.asarray(self.polynomial_N, float)
+        x = np.linspace(0.0, 1.0 if self.of == "strain" else 100.0, 4001)
+        t = sum(ck * x ** (k + 1) for k, ck in enumerate(c))
+        top = int(np.argmax(t >= 2.0 * mbl_n)) if np.any(t >= 2.0 * mbl_n) else x.size - 1
+        bad = np.flatnonzero(np.diff(t[:top + 1]) <= 0.0)
+        if top == 0 or bad.size:
+            at = x[bad[0]] if bad.size else 0.0
+            raise ValueError(f"{where}.polynomial_N {list(c)} is not monotonic (tension "
+                             f"stops rising at x = {at:.4g}); allowed: a tension rising "
+                             f"from 0 to twice the MBL ({2 * mbl_n:.4g} N)")
+
+
+class TailSpec(Strict):
+    """A synthetic tail in series with the wire (each branch its own)."""
+
+    length_m: Annotated[float, Field(gt=0, le=1000)] = Field(
+        description="unstretched length of the tail [m]")
+    curve: LoadCurveSpec = Field(description="its load-elongation curve")
+
+
+class JettyLineSpec(Strict):
+    """A jetty or quay line from a ship chock to a shore bollard: parallel identical
+    branches, each a wire with an optional tail in series."""
+
+    name: str = Field(description="label")
+    role: Literal["breast", "spring", "head", "stern"] = Field(
+        "breast", description="OCIMF MEG layout name (informational: the results' "
+                              "jetty_line_role coordinate)")
+    chock_m: Point3 = Field(description="chock (fairlead) (x, y, z) in body axes [m]")
+    bollard_m: Point3 = Field(description="shore bollard (x, y, z) in earth axes [m]")
+    n_parallel: Annotated[int, Field(ge=1, le=MAX_PARALLEL)] = Field(
+        1, description="identical parallel branches (wires) of the line")
+    mbl_N: Annotated[float, Field(gt=0, le=1e9)] = Field(
+        description="minimum breaking load of one branch [N] (the line's: n_parallel x)")
+    wire: LoadCurveSpec = Field(description="load-elongation curve of one wire")
+    tail: TailSpec | None = Field(None, description="a tail in series (none: wire only)")
+    pretension_N: Annotated[float, Field(gt=0, le=1e9)] | None = Field(
+        None, description="the line's tension at rest [N]: sets the unstretched length "
+                          "(or give length_m)")
+    length_m: Annotated[float, Field(gt=0, le=1e4)] | None = Field(
+        None, description="unstretched length of a branch, wire plus tail [m]")
+
+    @model_validator(mode="after")
+    def _length(self) -> JettyLineSpec:
+        if (self.pretension_N is None) == (self.length_m is None):
+            raise ValueError("give one of pretension_N, length_m")
+        tail = self.tail.length_m if self.tail else 0.0
+        if self.length_m is not None and self.length_m <= tail:
+            raise ValueError(f"length_m {self.length_m:g} m is not longer than the tail "
+                             f"({tail:g} m); allowed: > {tail:g} m")
+        self.wire.check_polynomial(self.mbl_N, "wire")
+        if self.tail:
+            self.tail.curve.check_polynomial(self.mbl_N, "tail.curve")
+        return self
+
+
+class FenderSpec(Strict):
+    """A fender: a contact point of the hull against a panel plane fixed in earth;
+    compression only, with regularised Coulomb friction in the panel plane."""
+
+    name: str = Field(description="label")
+    contact_m: Point3 = Field(description="contact point of the hull (x, y, z) in body "
+                                          "axes [m]")
+    panel_point_m: Point3 = Field(description="a point of the fender's face (x, y, z) in "
+                                              "earth axes [m]")
+    panel_normal: Vector3 = Field(description="outward normal of the face, towards the "
+                                              "ship (earth axes; normalised)")
+    stiffness_Npm: Annotated[float, Field(gt=0, le=1e12)] | None = Field(
+        None, description="linear stiffness [N/m] (or table)")
+    table: Annotated[list[Row], Field(min_length=1, max_length=200)] | None = Field(
+        None, description="rows (deflection [m], force [N]), both strictly increasing, "
+                          "from (0, 0); the last segment extended")
+    friction: Friction = Field(0.0, description="Coulomb friction coefficient of the "
+                                                "face [-]")
+    slip_velocity_mps: Annotated[float, Field(gt=0, le=1)] = Field(
+        0.01, description="regularisation velocity v_eps of the friction [m/s]: "
+                          "F_t = -mu F_n tanh(|v_t| / v_eps)")
+
+    @model_validator(mode="after")
+    def _curve(self) -> FenderSpec:
+        if (self.stiffness_Npm is None) == (self.table is None):
+            raise ValueError("give one of stiffness_Npm, table")
+        if self.table is not None:
+            _increasing(self.table, "table")
+        if sum(v * v for v in self.panel_normal) < 1e-12:
+            raise ValueError(f"panel_normal {self.panel_normal} is zero; allowed: a "
+                             "nonzero vector")
+        return self
+
+
 class VesselMooringSpec(Strict):
     """Moorings: catenary lines (the line engine, quasi-static, 6-DOF fairlead loads)
     and/or linear springs about the earth origin (horizontal) and rest (vertical)."""
@@ -184,6 +333,11 @@ class VesselMooringSpec(Strict):
     trim: bool = Field(True, description="ballast trim: the lines' vertical load and "
                                          "roll/pitch moments at rest are balanced (the "
                                          "body floats level at rest on its moorings)")
+    jetty_lines: list[JettyLineSpec] = Field(
+        default_factory=list, description="jetty and quay lines: chocks in body axes, "
+                                          "bollards in earth axes [m]")
+    fenders: list[FenderSpec] = Field(default_factory=list, description="fenders against "
+                                      "panels fixed in earth")
 
     @model_validator(mode="after")
     def _depth(self) -> VesselMooringSpec:
@@ -248,4 +402,28 @@ class VesselCaseSpec(Strict):
         if self.radiation == "convolution" and self.simulation.method not in ("RK4", "ABM4"):
             raise ValueError("radiation: convolution needs a fixed-step simulation.method "
                              "(RK4 or ABM4)")
+        _bollards_outside(self)
         return self
+
+
+def _bollards_outside(spec: VesselCaseSpec) -> None:
+    """Refuse a bollard within the hull at rest: the box |x| < body.length_m / 2, |y| <
+    the largest |y| of the chocks and fender contacts (they lie on the hull's sides), or
+    within 0.1 m of its chock."""
+    m = spec.mooring
+    if not m.jetty_lines:
+        return
+    half_l = 0.5 * spec.body.length_m
+    half_b = max(abs(p[1]) for p in [ln.chock_m for ln in m.jetty_lines]
+                 + [f.contact_m for f in m.fenders])
+    for k, ln in enumerate(m.jetty_lines):
+        b, c = ln.bollard_m, ln.chock_m
+        where = f"mooring.jetty_lines.{k}.bollard_m"
+        if sum((bi - ci) ** 2 for bi, ci in zip(b, c, strict=True)) < 0.01:
+            raise ValueError(f"{where}: {b} coincides with its chock {c}; allowed: at least "
+                             "0.1 m from it")
+        if abs(b[0]) < half_l and abs(b[1]) < half_b:
+            raise ValueError(f"{where}: {b} lies inside the hull at rest (|x| < "
+                             f"{half_l:g} m = body.length_m / 2 and |y| < {half_b:g} m, the "
+                             "chocks' and fender contacts' largest |y|); allowed: outside "
+                             "that box")

@@ -14,6 +14,7 @@ import xarray as xr
 
 from .case import SimulationSettings
 from .lines import MooringSystem
+from .shore import ShoreMooring
 from .waves import WaveComponents
 
 RADIATION_METHODS = ("state-space", "convolution", "none")
@@ -86,8 +87,10 @@ class VesselCase:
     ``drift_damping``: wave drift damping from the mean drift coefficients (Aranha 1994,
     deep water) on the body's horizontal velocity relative to the water;
     ``mooring``: catenary lines (6-DOF fairlead loads of the quasi-static line engine) or
-    None; ``trim``: their vertical load and roll and pitch moments at rest are balanced
-    by ballast (constant), so the body floats at rest where the database was computed;
+    None; ``shore``: jetty and quay lines and fenders (:mod:`moorsim.model.shore`) or
+    None; ``trim``: their (the lines' and jetty lines') vertical load and roll and pitch
+    moments at rest are balanced by ballast (constant), so the body floats at rest
+    where the database was computed;
     ``mooring_stiffness`` (6, 6) [N/m ...]: a linear spring about the earth origin (heave,
     roll and pitch about rest); ``steady_load``: (Fx, Fy) earth [N] and Mz [N m];
     ``hull_loads``: a large-drift current model on the relative velocity (low-frequency
@@ -105,6 +108,7 @@ class VesselCase:
     drift: str = "mean"
     drift_damping: bool = False
     mooring: MooringSystem | None = None
+    shore: ShoreMooring | None = None
     trim: bool = True
     mooring_stiffness: np.ndarray = field(default_factory=lambda: np.zeros((6, 6)))
     steady_load: tuple[float, float, float] = (0.0, 0.0, 0.0)

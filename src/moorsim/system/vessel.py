@@ -39,7 +39,9 @@ from ..hydro.transfer import (
 from ..lines.loads6_kernel import loads6
 from ..lines.statics6 import fairlead_tensions6, mooring_load6
 from ..model.floating import VesselCase
+from ..model.shore import shore_arrays
 from ..numerics.jacobian import central_jacobian
+from ..physics.shore import GEOMETRY, friction_energy, geometry, shore_loads, shore_samples
 from ..physics.wave_loads import drift, drift_damping, excitation, qtf_drift
 from .base import BaseSystem, Guess, Output
 from .vessel_kernel import (
@@ -82,6 +84,9 @@ class VesselSystem(BaseSystem):
         self._trim = np.zeros(6)
         if case.mooring is not None and case.trim:  # ballast balances the lines at rest
             self._trim[2:5] = -mooring_load6(case.mooring, np.zeros(6))[2:5]
+        self._shore_geo = geometry(case.shore.arrays()) if case.shore is not None else None
+        if self._shore_geo is not None and case.trim:  # the jetty lines' too, at rest
+            self._trim[2:5] -= self._shore_earth(np.zeros(12), 0.0, 0.0)[0][2:5]
         self._waves(case)
 
     def _waves(self, case: VesselCase) -> None:
@@ -232,6 +237,28 @@ class VesselSystem(BaseSystem):
         out[3], out[4] = c * f[3] + s * f[4], -s * f[3] + c * f[4]
         return out
 
+    def _shore_earth(self, y: np.ndarray, speed: float, direction: float):
+        """Jetty lines and fenders at state ``y`` (12 positions and velocities) in a
+        current ``speed`` [m/s] towards ``direction`` [rad]: (load (6,) earth axes [N,
+        N m], line tensions [N], fender normal forces [N], friction power [W])
+        (:func:`moorsim.physics.shore.shore_loads`)."""
+        geo = self._shore_geo
+        out = np.empty(6)
+        ten, fn, pw = np.empty(geo[2].size), np.empty(geo[9].size), np.empty(geo[9].size)
+        shore_loads(np.ascontiguousarray(y[:12], float), float(speed), float(direction),
+                    *geo, out, ten, fn, pw)
+        return out, ten, fn, pw
+
+    def _shore(self, y: np.ndarray, pv) -> np.ndarray:
+        """The jetty lines' and fenders' load (6,) in body axes (turned by the heading
+        as the catenaries' are in :meth:`_horizontal`)."""
+        f = self._shore_earth(y, pv["current_speed"], pv["current_direction"])[0]
+        c, s = np.cos(y[5]), np.sin(y[5])
+        out = f.copy()
+        out[0], out[1] = c * f[0] + s * f[1], -s * f[0] + c * f[1]
+        out[3], out[4] = c * f[3] + s * f[4], -s * f[3] + c * f[4]
+        return out
+
     def _current_wind(self, t: float, nu: np.ndarray, psi: float, pv) -> np.ndarray:
         """Current (on the relative velocity) and wind (mean, plus the gusts in a run in
         waves) loads on surge, sway and yaw [N, N m]."""
@@ -256,6 +283,8 @@ class VesselSystem(BaseSystem):
         f[0] += m * nu[1] * nu[5]
         f[1] -= m * nu[0] * nu[5]
         f += self._horizontal(pos, pv) + self._current_wind(t, nu, pos[5], pv)
+        if self._shore_geo is not None:
+            f += self._shore(y, pv)
         if pv["wave_scale"] != 0.0:
             f += pv["wave_scale"] * self.wave_force(t, pos[0], pos[1], pos[5])
         if self._wdd is not None:  # on the velocity relative to the water, also at rest
@@ -383,6 +412,8 @@ class VesselSystem(BaseSystem):
         steady = self._trim.copy()
         steady[[0, 1, 5]] += [pv["steady_fx"], pv["steady_fy"], pv["steady_mz"]]
         a = case.mooring.arrays() if case.mooring is not None else None
+        sh = (self._shore_geo if self._shore_geo is not None
+              else geometry(shore_arrays((), ())))
         w, n = case.waves, 0 if self._xc is None else case.waves.omega.size
         empty3 = np.zeros((n, 1, 6))
         return Model(
@@ -394,6 +425,7 @@ class VesselSystem(BaseSystem):
             length=a["L"] if a else np.zeros(0), ea=a["ea"] if a else np.zeros(0),
             weight=a["w"] if a else np.zeros(0), cb=a["cb"] if a else np.zeros(0),
             guess=np.zeros((a["L"].size if a else 0, 8)),
+            **dict(zip([f"sh_{k}" for k in GEOMETRY], sh, strict=True)),
             **modal,
             omega=w.omega if n else np.zeros(0), amp=w.amplitude if n else np.zeros(0),
             wavenumber=w.wavenumber if n else np.zeros(0),
@@ -420,6 +452,21 @@ class VesselSystem(BaseSystem):
             current_speed=float(pv["current_speed"]),
             current_direction=float(pv["current_direction"]))
 
+    def _friction_energy(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
+        """The fenders' friction energy along a run [J]: the dissipated power at the
+        output samples integrated by trapezoids, in total from the start and since the
+        start of the current contact (zero while separated; its value at the end of a
+        contact is that impact's energy)."""
+        sh = self.case.shore
+        if sh is None or not sh.fenders or len(t) == 0:
+            return {}
+        _, fn, pw = self._shore_samples(np.asarray(y, float).T)
+        total, impact = friction_energy(np.asarray(t, float), pw, fn > 0.0)
+        return {"fender_friction_energy": Output(total, "J", "friction energy of each "
+                                                 "fender since the start", "fender"),
+                "fender_impact_energy": Output(impact, "J", "friction energy of each "
+                                               "fender in its current contact", "fender")}
+
     def integrator(self) -> str:
         """The case's integrator (fixed-step RK4 by default; the convolution needs it)."""
         return self.case.method
@@ -443,6 +490,8 @@ class VesselSystem(BaseSystem):
         y = np.real(np.asarray(y, float))
         out = {"x_L": Output(y[0] / self.length_m, "1", "x over the length scale"),
                "y_L": Output(y[1] / self.length_m, "1", "y over the length scale")}
+        if self._shore_geo is not None:
+            out.update(self._shore_outputs(y, p))
         ms = self.case.mooring
         if ms is None:
             return out
@@ -455,19 +504,60 @@ class VesselSystem(BaseSystem):
                                       "largest fairlead tension / MBL"))
         return out
 
+    def _shore_samples(self, y: np.ndarray, p=None):
+        """Jetty line tensions (nj, ...) and fender forces and friction power (nf, ...)
+        at the states ``y`` (n, ...) [N, N, W]."""
+        pv = self.params(p)
+        flat = np.ascontiguousarray(y[:12].reshape(12, -1))
+        nj, nf = self._shore_geo[2].size, self._shore_geo[9].size
+        ten, fn, pw = (np.empty((nj, flat.shape[1])), np.empty((nf, flat.shape[1])),
+                       np.empty((nf, flat.shape[1])))
+        shore_samples(flat, float(pv["current_speed"]), float(pv["current_direction"]),
+                      *self._shore_geo, ten, fn, pw)
+        tail = y.shape[1:]
+        return (ten.reshape((nj,) + tail), fn.reshape((nf,) + tail),
+                pw.reshape((nf,) + tail))
+
+    def _shore_outputs(self, y: np.ndarray, p=None) -> dict[str, Output]:
+        """Each jetty line's tension and utilisation (dim ``jetty_line``), each fender's
+        normal force and friction power (dim ``fender``)."""
+        ten, fn, pw = self._shore_samples(y, p)
+        out = {}
+        if ten.shape[0]:
+            mbl = self.case.shore.arrays()["mbl"].reshape((-1,) + (1,) * (ten.ndim - 1))
+            out.update(jetty_tension=Output(ten, "N", "tension of each jetty line",
+                                            "jetty_line"),
+                       jetty_utilisation=Output(ten / mbl, "1", "jetty line tension / "
+                                                "its MBL (n_parallel x a branch's)",
+                                                "jetty_line"))
+        if fn.shape[0]:
+            out.update(fender_force=Output(fn, "N", "normal force of each fender",
+                                           "fender"),
+                       fender_friction_power=Output(pw, "W", "power dissipated by each "
+                                                    "fender's friction", "fender"))
+        return out
+
     def output_coords(self) -> dict[str, list[str]]:
-        """The lines' names (the ``line`` dimension of the tensions)."""
-        ms = self.case.mooring
-        return {} if ms is None else {"line": [str(n) for n in ms.arrays()["names"]]}
+        """The lines' names (the ``line`` dimension of the tensions), the jetty lines'
+        (``jetty_line``, with their OCIMF ``jetty_line_role``) and the fenders'."""
+        ms, sh = self.case.mooring, self.case.shore
+        out = {} if ms is None else {"line": [str(n) for n in ms.arrays()["names"]]}
+        if sh is not None and sh.lines:
+            out["jetty_line"] = [ln.name for ln in sh.lines]
+            out["jetty_line_role"] = ("jetty_line", [ln.role for ln in sh.lines])
+        if sh is not None and sh.fenders:
+            out["fender"] = [f.name for f in sh.fenders]
+        return out
 
     def time_outputs(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
         """Wave elevation along a run: at the body (its earth position) and at the case's
         fixed point (if given) [m]."""
+        out = self._friction_energy(t, y)
         w = self.case.waves
         if w is None:
-            return {}
+            return out
         at_body = w.elevation_along(t, y[:, 0], y[:, 1])
-        out = {"wave_elevation": Output(at_body, "m", "wave elevation at the body")}
+        out["wave_elevation"] = Output(at_body, "m", "wave elevation at the body")
         if self.case.wave_point_m is not None:
             out["wave_elevation_point"] = Output(w.elevation(t, *self.case.wave_point_m), "m",
                                                  "wave elevation at the case's wave point")

@@ -8,7 +8,8 @@ viscous damping, the horizontal rigid-body terms, the block-diagonal radiation s
 space, first-order wave excitation, wave drift (mean, Newman, full QTF) and wave drift
 damping at the instantaneous heading and position (:mod:`moorsim.physics.wave_loads`),
 the ramp, single-segment catenary lines (:func:`moorsim.lines.loads6_kernel.loads6`),
-the linear mooring spring, the steady load, and the current's kinematics. Not covered
+the linear mooring spring, the steady load, jetty lines and fenders
+(:mod:`moorsim.physics.shore`), and the current's kinematics. Not covered
 (the reference path runs): large-drift current loads, wind and gusts, multi-segment or
 turret moorings, the convolution. A step whose line cannot be solved by the compiled
 catenary is handed back to the reference (which names the line).
@@ -24,6 +25,7 @@ import numpy as np
 
 from ..lines.loads6_kernel import loads6_warm
 from ..numerics.trig import LIMIT
+from ..physics.shore import shore_loads
 from ..physics.wave_loads import (
     drift,
     drift_damping,
@@ -55,6 +57,23 @@ class Model(NamedTuple):
     weight: np.ndarray       # (nl,) wet weight [N/m]
     cb: np.ndarray           # (nl,) seabed friction
     guess: np.ndarray        # (nl, 8) each line's last solution: the warm start
+    sh_chock: np.ndarray     # (nj, 3) jetty line chocks, body axes [m]
+    sh_bollard: np.ndarray   # (nj, 3) their bollards, earth [m]
+    sh_length: np.ndarray    # (nj,) unstretched branch length [m]
+    sh_n_par: np.ndarray     # (nj,) parallel branches
+    sh_wire: np.ndarray      # (nj,) int: the wire's curve in the bank
+    sh_tail: np.ndarray      # (nj,) int: the tail's (-1: none)
+    sh_contact: np.ndarray   # (nf, 3) fender contact points, body axes [m]
+    sh_panel: np.ndarray     # (nf, 3) a point of each panel, earth [m]
+    sh_normal: np.ndarray    # (nf, 3) its outward unit normal
+    sh_fcurve: np.ndarray    # (nf,) int: the fender's curve
+    sh_mu: np.ndarray        # (nf,) friction coefficient
+    sh_veps: np.ndarray      # (nf,) friction regularisation velocity [m/s]
+    sh_ckind: np.ndarray     # (nc,) int: 0 polynomial, 1 table
+    sh_cx: np.ndarray        # (nc, P) table elongation [m]
+    sh_ct: np.ndarray        # (nc, P) table tension [N]
+    sh_cn: np.ndarray        # (nc,) int: table points
+    sh_cc: np.ndarray        # (nc, D) polynomial coefficients [N/m^k]
     blocks: np.ndarray       # (nb, 4) int: influenced DOF, radiating DOF, start, order
     ss_diag: np.ndarray      # (nr,) modal form: Re of each state's eigenvalue
     ss_off: np.ndarray       # (nr,) +-Im coupling to its partner (0: a real pole)
@@ -130,6 +149,26 @@ def _earth_loads(m: Model, pos: np.ndarray, f: np.ndarray, lines: np.ndarray) ->
 
 
 @numba.njit(cache=True, inline="always")
+def _shore(m: Model, y: np.ndarray, f: np.ndarray) -> None:
+    """Jetty lines and fenders (:func:`moorsim.physics.shore.shore_loads`, earth axes)
+    turned into body axes, added to ``f``."""
+    e = np.empty(6)
+    ten, fn, pw = np.empty(m.sh_length.size), np.empty(m.sh_fcurve.size), np.empty(
+        m.sh_fcurve.size)
+    shore_loads(y, m.current_speed, m.current_direction, m.sh_chock, m.sh_bollard,
+                m.sh_length, m.sh_n_par, m.sh_wire, m.sh_tail, m.sh_contact, m.sh_panel,
+                m.sh_normal, m.sh_fcurve, m.sh_mu, m.sh_veps, m.sh_ckind, m.sh_cx,
+                m.sh_ct, m.sh_cn, m.sh_cc, e, ten, fn, pw)
+    c, s = math.cos(y[5]), math.sin(y[5])
+    f[0] += c * e[0] + s * e[1]
+    f[1] += -s * e[0] + c * e[1]
+    f[2] += e[2]
+    f[3] += c * e[3] + s * e[4]
+    f[4] += -s * e[3] + c * e[4]
+    f[5] += e[5]
+
+
+@numba.njit(cache=True, inline="always")
 def _radiation(m: Model, y: np.ndarray, dy: np.ndarray, mu: np.ndarray) -> None:
     """The state-space memory force ``mu`` and the (modal) radiation states'
     derivatives: each block in real modal form, so O(order) per block."""
@@ -175,6 +214,8 @@ def rhs(t: float, y: np.ndarray, dy: np.ndarray, m: Model) -> int:
     f[0] += m.mass * y[7] * y[11]
     f[1] -= m.mass * y[6] * y[11]
     code = _earth_loads(m, y[:6], f, lines)
+    if m.sh_length.size or m.sh_fcurve.size:
+        _shore(m, y, f)
     if m.omega.size and m.wave_scale != 0.0:
         _waves(m, t, y, f)
     if m.wdd:
