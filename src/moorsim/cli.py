@@ -216,6 +216,9 @@ def simulate(case: CaseArg, set_: SetOpt = None,
     write_dataset(ds, path)
     out.print(f"[bold]{system.name}[/]{' (line drag on)' if drag else ''}: "
               f"{ds.attrs['verdict_message']}")
+    for rec in json.loads(ds.attrs.get("failures", "[]")):
+        out.print(f"{rec['component']} broke at t = {rec['time_s']:.6g} s: "
+                  f"{escape(rec['reason'])}")
     out.print(f"wrote {path}")
     if plot:
         from .plot import plot_dataset

@@ -629,3 +629,26 @@ def test_bad_jetty_lines_and_fenders_are_one_line(tmp_path, change, fragments):
     line = refused("statics", _jetty_case(tmp_path, change))
     for fragment in fragments:
         assert fragment in line, line
+
+
+def _semi_with_failures(tmp_path: Path, failures: list) -> str:
+    """The bundled iea15-semi-decay with ``failures`` (its WAMIT prefix made absolute)."""
+    raw = yaml.safe_load(bundled("iea15-semi-decay"))
+    cases = Path(casefile.__file__).parent.parent / "cases"
+    raw["hydro"]["wamit"] = str((cases / raw["hydro"]["wamit"]).resolve())
+    raw["failures"] = failures
+    return case_file(tmp_path, "semi.yaml", yaml.safe_dump(raw))
+
+
+@pytest.mark.parametrize("failures,fragments", [
+    ([{"line": "L9", "at_s": 10.0}],
+     ("failures[0].line: 'L9' is not a line of the case", "allowed: L1, L2, L3")),
+    ([{"line": "L1", "at_s": 10.0}, {"line": "l2", "when": "mbl"}], ("failures[1].line",)),
+    ([{"line": "L1", "at_s": 10.0, "tension_N": 1e6}], ("give only one of at_s",)),
+    ([{"line": "L1", "when": "yield"}], ("failures.0.when",)),
+])
+def test_a_failure_of_an_unknown_line_is_one_line(tmp_path, failures, fragments):
+    path = _semi_with_failures(tmp_path, failures)
+    for command in ("simulate", "equilibria"):
+        line = refused(command, path)
+        assert all(f in line for f in fragments), line

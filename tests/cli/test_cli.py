@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -282,3 +283,24 @@ def test_every_documented_command_exists():
     for command in ("cases", "equilibria", "stability", "simulate", "plot", "demo", "lines",
                     "statics", "export", "continue", "chart", "sweep"):
         assert command in res.stdout, command
+
+
+def test_simulate_prints_a_line_failure(tmp_path):
+    import yaml
+
+    from moorsim.io import casefile
+
+    raw = yaml.safe_load(casefile.case_text("iea15-semi-decay"))
+    cases = Path(casefile.__file__).parent.parent / "cases"
+    raw["hydro"]["wamit"] = str((cases / raw["hydro"]["wamit"]).resolve())
+    raw["failures"] = [{"line": "L2", "at_s": 10.0}]
+    case = tmp_path / "semi.yaml"
+    case.write_text(yaml.safe_dump(raw))
+    out = tmp_path / "sim.nc"
+    res = run("simulate", str(case), "--t-end", "20", "-o", str(out))
+    assert res.returncode == 0, res.stderr
+    assert "L2 broke at t = 10 s: at 10 s" in res.stdout
+    ds = read_dataset(out)
+    assert list(ds.event_kind.values) == ["break_L2"]
+    assert json.loads(ds.attrs["failures"])[0]["component"] == "L2"
+    assert float(ds.fairlead_tension.sel(line="L2")[-1]) == 0.0

@@ -18,6 +18,7 @@ import math
 import os
 from collections.abc import Callable
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import xarray as xr
@@ -89,7 +90,7 @@ def _key(system, y0, t_end, rtol, dt, case_hash, method) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def _load_checkpoint(path: Path | None, key: str, memory=None):
+def _load_checkpoint(path: Path | None, key: str, memory=None) -> dict | None:
     if path is None or not path.exists():
         return None
     with np.load(path, allow_pickle=False) as data:
@@ -97,16 +98,22 @@ def _load_checkpoint(path: Path | None, key: str, memory=None):
             return None
         if memory is not None:  # the convolution's velocity history
             memory.buffer, memory.count = data["memory"].copy(), int(data["memory"].shape[0])
-        return (list(data["t"]), list(data["y"]), list(data["ev_t"]), list(data["ev_kind"]))
+        return {"t": list(data["t"]), "y": list(data["y"]), "ev_t": list(data["ev_t"]),
+                "ev_kind": [str(k) for k in data["ev_kind"]],
+                "switches": json.loads(str(data["switches"]))}
 
 
-def _save_checkpoint(path: Path | None, key, ts, ys, ev_t, ev_kind, memory=None) -> None:
+def _save_checkpoint(path: Path | None, key, state: _Run) -> None:
+    """The run so far: samples, events, switches (with their states, to rebuild the
+    switched systems on resume) and the convolution's history."""
     if path is None:
         return
     tmp = path.with_name(path.name + ".tmp.npz")
+    memory = state.memory
     history = memory.buffer[:memory.count] if memory is not None else np.zeros((0, 6))
-    np.savez(tmp, key=key, t=np.asarray(ts), y=np.asarray(ys), ev_t=np.asarray(ev_t, float),
-             ev_kind=np.asarray(ev_kind, dtype="U16"), memory=history)
+    np.savez(tmp, key=key, t=np.asarray(state.ts), y=np.asarray(state.ys),
+             ev_t=np.asarray(state.ev_t, float), ev_kind=np.asarray(state.ev_kind, dtype=str),
+             switches=json.dumps(state.switches), memory=history)
     os.replace(tmp, path)
 
 
@@ -138,48 +145,209 @@ def _grid(t_end: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
     return grid, bounds
 
 
-def run(system, y0: np.ndarray, t_end: float, dt: float, rtol: float, events: list,
+class RunResult(NamedTuple):
+    """What :func:`run` returns: output times [s], states (n, m), event times [s] and
+    kinds, a divergence message ('' if none), the systems in force (``segments``: index of
+    the first sample of each, and the system) and the switches that happened (one dict
+    each: ``event``, ``time_s``, ``start``, the switch's own record such as
+    ``component`` and ``reason``, and ``y``, the state at the switch)."""
+
+    t: np.ndarray
+    y: np.ndarray
+    event_time: np.ndarray
+    event_kind: list[str]
+    diverged: str
+    segments: list[tuple[int, object]]
+    switches: list[dict]
+
+
+def run(system, y0: np.ndarray, t_end: float, dt: float, rtol: float, events,
         method: str = "DOP853", progress: Callable[[float], None] | None = None,
-        checkpoint: Path | None = None, case_hash: str = "", step: float | None = None):
+        checkpoint: Path | None = None, case_hash: str = "", step: float | None = None
+        ) -> RunResult:
     """Integrate from ``y0`` to ``t_end`` [s] with output every ``dt`` [s] (a fixed-step
     method: steps of at most ``step`` [s], default ``dt``).
 
-    Returns times, states (n, m), event times, event kinds and a divergence message.
+    ``events``: event functions, or ``events(system)`` -> them (asked again of each
+    switched system). A terminal event with a ``switch`` (:mod:`moorsim.system.failure`)
+    continues the run from the event state with the system it returns; one with ``at_s``
+    is met exactly by splitting the integration there. Returns a :class:`RunResult`.
     Raises :class:`SimulationError` if the integrator fails or a state is not finite.
     """
     h, memory = _memory(system, method, dt, step, t_end)
     key = _key(system, y0, t_end, rtol, (dt, h), case_hash, method)
     saved = _load_checkpoint(checkpoint, key, memory)
-    rhs = system.rhs if memory is None else (lambda t, y, mu: system.rhs(t, y, None, mu))
-    stepper = system.stepper(method) if memory is None and method in FIXED else None
-    ts, ys, ev_t, ev_kind = saved or ([0.0], [np.asarray(y0, float)], [], [])
-    atol = rtol * system.state_scales()
-    events = [*events, _blowup(system)]
-    names = [getattr(e, "__name__", f"event{i}") for i, e in enumerate(events)]
+    events_of = events if callable(events) else (lambda s, ev=tuple(events): list(ev))
+    state = _Run(system, events_of, method, h, memory, rtol, dt, y0)
+    if saved:
+        state.restore(saved)
     grid, bounds = _grid(t_end, dt)
     diverged = ""
     for i0, i1 in zip(bounds[:-1], bounds[1:], strict=True):
-        if grid[i1] <= ts[-1]:
+        if grid[i1] <= state.ts[-1]:
             continue  # done before a restart
-        sol = integrate(rhs, (grid[i0], grid[i1]), ys[-1], method, grid[i0 + 1:i1 + 1],
-                        rtol, atol, events, step=h, memory=memory, stepper=stepper)
-        if sol.status == -1 or not sol.finite:
-            raise SimulationError(f"integration failed between t = {grid[i0]:.6g} s and "
-                                  f"{grid[i1]:.6g} s: {sol.message}; try a smaller rtol or "
-                                  "check the case")
-        for i, times in enumerate(sol.t_events):
-            ev_t += list(times)
-            ev_kind += [names[i]] * len(times)
-        ts += list(sol.t)
-        ys += list(sol.y)
-        if sol.status == 1 and sol.t_events[-1].size:
-            diverged = (f"velocities exceeded {BLOWUP:g} times their scales at "
-                        f"t = {sol.t_events[-1][0]:.6g} s")
+        diverged = state.advance(grid[i0 + 1:i1 + 1])
+        if diverged:
             break
-        _save_checkpoint(checkpoint, key, ts, ys, ev_t, ev_kind, memory)
+        _save_checkpoint(checkpoint, key, state)
         if progress is not None:
             progress(grid[i1] / t_end)
-    return np.asarray(ts), np.asarray(ys), np.asarray(ev_t), ev_kind, diverged
+    return RunResult(np.asarray(state.ts), np.asarray(state.ys), np.asarray(state.ev_t),
+                     state.ev_kind, diverged, state.segments, state.switches)
+
+
+def _pieces(t0: float, times: np.ndarray) -> list[np.ndarray]:
+    """The output times ``times`` after ``t0`` [s] in runs of equal intervals: a first or
+    last interval unlike the others (after a switch, or up to a failure between samples)
+    on its own, so that a fixed step stays equal within each."""
+    gaps = np.diff(np.concatenate([[t0], times]))
+    first = int(times.size > 1 and not math.isclose(gaps[0], gaps[1], rel_tol=1e-9))
+    last = int(times.size - first > 1
+               and not math.isclose(gaps[-1], gaps[-2], rel_tol=1e-9))
+    cuts = [0, first, times.size - last, times.size]
+    return [times[a:b] for a, b in zip(cuts[:-1], cuts[1:], strict=True) if b > a]
+
+
+class _Run:
+    """One run in progress: the system in force with its integration tools, the current
+    time and state, the output samples, events and switches so far."""
+
+    def __init__(self, system, events_of, method: str, h: float | None, memory,
+                 rtol: float, dt: float, y0: np.ndarray) -> None:
+        self.events_of, self.method, self.h, self.memory = events_of, method, h, memory
+        self.rtol, self.dt = rtol, dt
+        self.t, self.y = 0.0, np.asarray(y0, float)
+        self.ts, self.ys = [0.0], [self.y]
+        self.ev_t: list[float] = []
+        self.ev_kind: list[str] = []
+        self.switches: list[dict] = []
+        self.segments: list[tuple[int, object]] = [(0, system)]
+        self._use(system)
+
+    def _use(self, system) -> None:
+        """Make ``system`` the one in force: its right-hand side, compiled sweep, scales
+        and events (those at a known time apart)."""
+        self.system, memory = system, self.memory
+        self.rhs = system.rhs if memory is None else (
+            lambda t, y, mu: system.rhs(t, y, None, mu))
+        self.stepper = (system.stepper(self.method) if memory is None
+                        and self.method in FIXED else None)
+        self.atol = self.rtol * system.state_scales()
+        events = [*self.events_of(system), _blowup(system)]
+        self.scheduled = sorted((e for e in events if getattr(e, "at_s", None) is not None),
+                                key=lambda e: e.at_s)
+        self.events = [e for e in events if getattr(e, "at_s", None) is None]
+        self.names = [getattr(e, "__name__", f"event{i}") for i, e in enumerate(self.events)]
+        for e in self.scheduled:
+            self._check_at(e.at_s)
+
+    def _check_at(self, at_s: float) -> None:
+        if self.memory is not None and abs(at_s / self.h - round(at_s / self.h)) > 1e-9:
+            raise CaseError(f"failures: at_s {at_s:g} s must be a multiple of the fixed "
+                            f"step ({self.h:g} s) with the convolution")
+
+    def restore(self, saved: dict) -> None:
+        """Resume from a checkpoint: its samples and events, and its switches replayed
+        on the system (each rebuilt by the switch event of that name)."""
+        self.ts, self.ys = saved["t"], saved["y"]
+        self.ev_t, self.ev_kind = saved["ev_t"], saved["ev_kind"]
+        for rec in saved["switches"]:
+            event = next(e for e in [*self.events, *self.scheduled]
+                         if getattr(e, "__name__", "") == rec["event"])
+            new, _ = event.switch(rec["switch_time_s"], np.asarray(rec["y"], float))
+            self.switches.append(rec)
+            self.segments.append((rec["start"], new))
+            self._use(new)
+        self.t, self.y = float(self.ts[-1]), np.asarray(self.ys[-1], float)
+
+    def advance(self, outs: np.ndarray) -> str:
+        """Integrate from the current state through the output times ``outs`` [s],
+        switching systems at switch events. Returns a divergence message ('' if none)."""
+        while True:
+            outs = outs[outs > self.t + 1e-9 * self.dt]
+            if not outs.size:
+                return ""
+            due = next((e for e in self.scheduled if e.at_s <= outs[-1]), None)
+            if due is not None and due.at_s <= self.t + 1e-9 * self.dt:
+                self._switch(due, self.t, self.y)
+                continue
+            over = next((e for e in self.events if hasattr(e, "switch")
+                         and e(self.t, self.y) < 0.0), None)
+            if over is not None:  # already beyond its limit: no sign change to find
+                self._switch(over, self.t, self.y)
+                continue
+            stop = self._integrate(outs if due is None else self._up_to(outs, due.at_s),
+                                   outs)
+            if due is not None and stop is None:  # reached the time of the failure
+                self._switch(due, self.t, self.y)
+            elif stop is not None:
+                index, t, y = stop
+                event = self.events[index]
+                if not hasattr(event, "switch"):
+                    return (f"velocities exceeded {BLOWUP:g} times their scales at "
+                            f"t = {self.ev_t[-1]:.6g} s") if index == len(self.events) - 1 \
+                        else f"stopped by the terminal event {self.names[index]}"
+                self.t, self.y = t, y
+                self._switch(event, t, y, record=False)
+
+    def _up_to(self, outs: np.ndarray, at_s: float) -> np.ndarray:
+        """The output times before ``at_s`` [s], then ``at_s`` (the output time itself
+        where it is one)."""
+        near = np.abs(outs - at_s) <= 1e-9 * self.dt
+        return np.append(outs[outs < at_s - 1e-9 * self.dt], outs[near][:1] if near.any()
+                         else at_s)
+
+    def _integrate(self, times: np.ndarray, outs: np.ndarray
+                   ) -> tuple[int, float, np.ndarray] | None:
+        """Integrate through ``times`` [s] (in pieces of equal intervals, see
+        :func:`_pieces`); the samples at the output times ``outs`` appended, events
+        recorded. Returns where a terminal event stopped it (index, time, state)."""
+        for piece in _pieces(self.t, times):
+            count = max(self.memory.count, 1) if self.memory is not None else 0
+            sol = integrate(self.rhs, (self.t, piece[-1]), self.y, self.method, piece,
+                            self.rtol, self.atol, self.events, step=self.h,
+                            memory=self.memory, stepper=self.stepper)
+            if sol.status == -1 or not sol.finite:
+                raise SimulationError(f"integration failed between t = {self.t:.6g} s and "
+                                      f"{piece[-1]:.6g} s: {sol.message}; try a smaller rtol "
+                                      "or check the case")
+            for i, hit in enumerate(sol.t_events):
+                self.ev_t += list(hit)
+                self.ev_kind += [self.names[i]] * len(hit)
+            on_grid = (np.abs(sol.t[:, None] - outs[None, :]).min(axis=1, initial=np.inf)
+                       <= 1e-9 * self.dt)  # not a terminal event's step between samples
+            self.ts += list(sol.t[on_grid])
+            self.ys += list(sol.y[on_grid])
+            if sol.stop is not None:
+                self._rewind_memory(count, sol.stop[1], piece)
+                return sol.stop
+            self.t, self.y = float(piece[-1]), sol.y[-1]
+        return None
+
+    def _rewind_memory(self, count: int, t_stop: float, piece: np.ndarray) -> None:
+        """The convolution's history back to the step of a terminal event (the fixed-step
+        sweep ran on to the end of the piece)."""
+        if self.memory is None:
+            return
+        gap = piece[0] - self.t
+        h = gap / max(1, math.ceil(gap / self.h - 1e-9))
+        self.memory.count = count + round((t_stop - self.t) / h)
+
+    def _switch(self, event, t: float, y: np.ndarray, record: bool = True) -> None:
+        """Apply a switch event at ``(t, y)``: the new system in force from here, the
+        event recorded (``record``: its time too; a located event's is already)."""
+        new, info = event.switch(t, y)
+        name = event.__name__
+        if record:
+            self.ev_t.append(float(t))
+            self.ev_kind.append(name)
+        when = float(event.at_s) if getattr(event, "at_s", None) is not None \
+            else float(self.ev_t[len(self.ev_kind) - 1 - self.ev_kind[::-1].index(name)])
+        self.switches.append({"event": name, "time_s": when, "switch_time_s": float(t),
+                              "start": len(self.ts), **info,
+                              "y": [float(v) for v in y]})
+        self.segments.append((len(self.ts), new))
+        self._use(new)
 
 
 def _settings(system) -> SimulationSettings:
@@ -211,15 +379,17 @@ def simulate(system, t_end_s: float | None = None, initial: InitialCondition | N
         _check_fixed_step(system, stab, fixed_step(dt, settings.time_step_s), method,
                           _step_note(dt, settings.time_step_s))
     y0 = initial_state(system, initial or settings.initial, stab)
-    events = system.events(tension_limit_N=tension_limit_N)
-    t, y, ev_t, ev_kind, diverged = run(system, y0, t_end, dt, rtol, events, method,
-                                        progress, checkpoint, case_hash or "",
-                                        settings.time_step_s)
-    ds = _dataset(system, t, y, ev_t, ev_kind, tscale, stab)
+    res = run(system, y0, t_end, dt, rtol,
+              lambda s: s.events(tension_limit_N=tension_limit_N), method, progress,
+              checkpoint, case_hash or "", settings.time_step_s)
+    t, y, diverged = res.t, res.y, res.diverged
+    ds = _dataset(res.segments, t, y, res.event_time, res.event_kind, tscale, stab)
     ds.attrs.update(provenance("simulate", system.name, case_hash, method=method,
                                rtol=rtol, output_step_s=dt, t_end_s=t_end,
                                time_step_s=settings.time_step_s,
                                initial=[float(a) for a in y0]))
+    ds.attrs["failures"] = json.dumps([{k: v for k, v in rec.items() if k != "y"}
+                                       for rec in res.switches])
     if system.forced():
         stats = _statistics(system, ds, stab, settings.statistics_skip_s, diverged)
         ds = ds.merge(stats)
@@ -265,9 +435,10 @@ def _statistics(system, ds: xr.Dataset, stab: xr.Dataset, skip_s: float,
     for name, var in ds.data_vars.items():
         if var.dims == ("time",) and name.startswith(("wave_elevation", "tension")):
             channels[name] = var.values
-        elif name == "fairlead_tension":
+        elif name in ("fairlead_tension", "line_utilisation"):
+            prefix = "tension" if name == "fairlead_tension" else "utilisation"
             for k, line in enumerate(ds[var.dims[0]].values):
-                channels[f"tension_{line}"] = var.values[k]
+                channels[f"{prefix}_{line}"] = var.values[k]
         elif name in ("jetty_tension", "fender_force"):  # jetty_tension_<line>, ...
             for k, item in enumerate(ds[var.dims[0]].values):
                 channels[f"{name}_{item}"] = var.values[k]
@@ -395,12 +566,24 @@ def _warn_output_step(stab: xr.Dataset, dt: float) -> None:
                     "itself is error-controlled)", dt, finite.min())
 
 
-def _dataset(system, t, y, ev_t, ev_kind, tscale, stab) -> xr.Dataset:
+def _outputs(segments: list[tuple[int, object]], t: np.ndarray, y: np.ndarray) -> dict:
+    """The outputs along the run, each stretch of samples by the system in force there
+    (a switched system, e.g. after a line broke, gives its own: a broken line's tension
+    is 0), joined along time."""
+    ends = [start for start, _ in segments[1:]] + [t.size]
+    parts = [{**system.outputs(y[a:b].T), **system.time_outputs(t[a:b], y[a:b])}
+             for (a, system), b in zip(segments, ends, strict=True) if b > a]
+    return {name: out._replace(values=np.concatenate(
+        [np.asarray(p[name].values) for p in parts], axis=-1)) for name, out in parts[0].items()}
+
+
+def _dataset(segments, t, y, ev_t, ev_kind, tscale, stab) -> xr.Dataset:
     """States and outputs against time, events, and the equilibria for reference."""
+    system = segments[0][1]
     units = system.state_units()
     data = {name: ("time", y[:, i], {"units": units[name][0], "long_name": units[name][1]})
             for i, name in enumerate(system.state_names)}
-    for name, out in {**system.outputs(y.T), **system.time_outputs(t, y)}.items():
+    for name, out in _outputs(segments, t, y).items():
         dims = ("time",) if out.dim is None else (out.dim, "time")
         data[name] = (dims, np.asarray(out.values), {"units": out.units,
                                                      "long_name": out.long_name})

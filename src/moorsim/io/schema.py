@@ -51,6 +51,38 @@ def _one_of(obj: BaseModel, names: tuple[str, ...], required: bool = True) -> No
         raise ValueError(f"one of {', '.join(names)} is required")
 
 
+class FailureSpec(Strict):
+    """A mooring line (or other named mooring component) that breaks during a simulation:
+    at a given time, at its minimum breaking load, or at a given tension. The run goes on
+    with the transient; the result records when and why (``event_time``, ``event_kind``
+    ``break_<line>``, the ``failures`` attribute)."""
+
+    line: str = Field(description="name of the line that breaks (one of the case's lines)")
+    at_s: Annotated[float, Field(ge=0, le=1e6)] | None = Field(
+        None, description="breaks at this time [s] (exactly: the integration is split "
+                          "there)")
+    when: Literal["mbl"] | None = Field(
+        None, description="mbl: breaks when its fairlead tension first reaches its "
+                          "minimum breaking load (MBL) [N]")
+    tension_N: Positive | None = Field(
+        None, description="breaks when its fairlead tension first reaches this tension [N]")
+
+    @model_validator(mode="after")
+    def _one(self) -> FailureSpec:
+        _one_of(self, ("at_s", "when", "tension_N"))
+        return self
+
+
+def check_failures(failures: list[FailureSpec], names: list[str]) -> None:
+    """Every failure names one of the case's components ``names``; ValueError (one
+    line) otherwise."""
+    for i, f in enumerate(failures):
+        if f.line not in names:
+            allowed = ", ".join(names) if names else "none: the case has no lines"
+            raise ValueError(f"failures[{i}].line: {f.line!r} is not a line of the case; "
+                             f"allowed: {allowed}")
+
+
 class AddedMassSpec(Strict):
     """Acceleration derivatives: kg, kg m, kg m^2 (normalisation si) or prime values
     X_udot/(rho/2 L^3), Y_rdot/(rho/2 L^4), N_rdot/(rho/2 L^5) (normalisation bernitsas1986)."""

@@ -11,12 +11,14 @@ from .mooring_schema import LineTypeSpec, MooringLineSpec
 from .schema import (
     Coordinate,
     CurrentSpec,
+    FailureSpec,
     Fraction,
     Friction,
     HullLength,
     NonNegative,
     Positive,
     Strict,
+    check_failures,
 )
 from .turret_schema import CurrentModelSpec, TurretWindSpec
 
@@ -396,6 +398,18 @@ class VesselCaseSpec(Strict):
                                    "or none (A_inf only, no radiation damping: "
                                    "verification)")
     simulation: VesselSimulationSpec = Field(default_factory=VesselSimulationSpec)
+    failures: list[FailureSpec] = Field(
+        default_factory=list, description="lines that break during a simulation (at a "
+                                          "time [s], at their MBL or at a tension [N])")
+
+    def component_names(self) -> list[str]:
+        """Names of the mooring components a failure may name (the lines)."""
+        return [ln.name for ln in self.mooring.lines]
+
+    @model_validator(mode="after")
+    def _failures(self) -> VesselCaseSpec:
+        check_failures(self.failures, self.component_names())
+        return self
 
     @model_validator(mode="after")
     def _methods(self) -> VesselCaseSpec:

@@ -38,6 +38,24 @@ class InitialCondition:
 
 
 @dataclass(frozen=True)
+class Failure:
+    """A named mooring component (a line) that breaks during a simulation: at time
+    ``at_s`` [s], or when its tension first reaches ``tension_N`` [N] (``mbl``: its
+    minimum breaking load). Exactly one of the three is given."""
+
+    component: str
+    at_s: float | None = None
+    tension_N: float | None = None
+    mbl: bool = False
+
+    def describe(self) -> str:
+        """When it breaks, in words: 'at 600 s', 'at MBL', 'at 8e+06 N'."""
+        if self.at_s is not None:
+            return f"at {self.at_s:g} s"
+        return "at MBL" if self.mbl else f"at {self.tension_N:.4g} N"
+
+
+@dataclass(frozen=True)
 class SimulationSettings:
     """Defaults of a time simulation: end time [s], initial condition, limits, tolerances;
     the step of a fixed-step integrator [s] (None: the output step) and the start-up time

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import xarray as xr
 
-from .case import SimulationSettings
+from .case import Failure, SimulationSettings
 from .lines import MooringSystem
 from .shore import ShoreMooring
 from .waves import WaveComponents
@@ -97,7 +97,8 @@ class VesselCase:
     surge, sway and yaw; see docs/wave-time-domain.md for what each term covers) or None;
     ``wind_model`` with its speed and direction, and ``gusts`` (a
     :class:`moorsim.physics.wind.Gusts`, None: steady) added to the speed; ``length_m``
-    the length scale (hull length or body size) of nondimensional output.
+    the length scale (hull length or body size) of nondimensional output; ``failures``:
+    the lines that break during a simulation (:class:`moorsim.model.case.Failure`).
     """
 
     name: str
@@ -124,3 +125,4 @@ class VesselCase:
     simulation: SimulationSettings = field(default_factory=SimulationSettings)
     method: str = "RK4"
     spec: object | None = None
+    failures: tuple[Failure, ...] = ()

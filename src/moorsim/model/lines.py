@@ -121,21 +121,21 @@ class MooringSystem:
                 raise CaseError(f"line {ln.name!r}: anchor z = {float(ln.anchor[2])!r} m is below "
                                 f"the seabed (depth {self.depth} m)")
         a = self._arrays
-        a["anchor"] = np.array([ln.anchor for ln in self.lines], float)
-        a["fair"] = np.array([ln.fairlead for ln in self.lines], float)
+        a["anchor"] = np.array([ln.anchor for ln in self.lines], float).reshape(-1, 3)
+        a["fair"] = np.array([ln.fairlead for ln in self.lines], float).reshape(-1, 3)
         a["L"] = np.array([ln.length for ln in self.lines])
         a["ea"] = np.array([ln.line_type.ea for ln in self.lines])
         a["w"] = np.array([ln.line_type.weight_in_water(self.rho, self.g) for ln in self.lines])
         a["mbl"] = np.array([ln.line_type.mbl for ln in self.lines])
         height = a["anchor"][:, 2] + self.depth
         a["cb"] = np.where(height <= 1e-9, [ln.friction for ln in self.lines], -height)
-        a["names"] = np.array([ln.name for ln in self.lines])
+        a["names"] = np.array([ln.name for ln in self.lines], dtype=str)
         a["multi"] = np.array([ln.segments is not None for ln in self.lines], bool)
         single = ~a["multi"]
         a["single"] = {k: np.ascontiguousarray(a[k][single]) for k in
                        ("anchor", "fair", "L", "ea", "w", "cb")}  # the compiled kernel's input
         a["mbl"] = np.array([min(sg.line_type.mbl for sg in ln.segments) if ln.segments
-                             else ln.line_type.mbl for ln in self.lines])
+                             else ln.line_type.mbl for ln in self.lines], float)
         self._check_reach()
 
     def _check_reach(self) -> None:
@@ -155,6 +155,11 @@ class MooringSystem:
                 raise CaseError(f"line {str(name)!r}: too short: the anchor is {c:.2f} m from its "
                                 f"fairlead, but the line reaches only {r:.2f} m stretched to "
                                 "its breaking load; lengthen it or move the anchor")
+
+    def without(self, names) -> MooringSystem:
+        """The same mooring with the lines named in ``names`` removed (broken lines)."""
+        keep = tuple(ln for ln in self.lines if ln.name not in set(names))
+        return MooringSystem(self.depth, keep, self.turret, self.rho, self.g)
 
     @property
     def n_dof(self) -> int:

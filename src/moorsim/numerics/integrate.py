@@ -35,7 +35,9 @@ FIXED = ("RK4", "ABM4")
 class Integration:
     """Outcome of :func:`integrate`: output times [s], states (n_out, n), event times per
     event function, solver status (0 done, 1 stopped by a terminal event, -1 failed),
-    solver message and the dense solution (when asked for)."""
+    solver message, the dense solution (when asked for) and, after a terminal event,
+    ``stop`` = (index of the event, time [s], state) where the run stopped (adaptive: at
+    the event; fixed step: at the step after the sign change)."""
 
     t: np.ndarray
     y: np.ndarray
@@ -43,6 +45,7 @@ class Integration:
     status: int
     message: str
     dense: object | None = None
+    stop: tuple[int, float, np.ndarray] | None = None
 
     @property
     def finite(self) -> bool:
@@ -81,7 +84,21 @@ def integrate(rhs: Callable[[float, np.ndarray], np.ndarray], t_span: tuple[floa
                         rtol=rtol, atol=atol, events=events, dense_output=dense)
     t_events = list(sol.t_events) if sol.t_events is not None else []
     return Integration(sol.t, sol.y.T, t_events, int(sol.status), str(sol.message),
-                       sol.sol if dense else None)
+                       sol.sol if dense else None, _adaptive_stop(sol, events))
+
+
+def _adaptive_stop(sol, events) -> tuple[int, float, np.ndarray] | None:
+    """The terminal event that stopped ``solve_ivp`` (the latest event time among the
+    terminal ones), its time and state."""
+    if sol.status != 1 or not events:
+        return None
+    last = [(float(te[-1]), i) for i, (e, te) in enumerate(zip(events, sol.t_events,
+                                                                strict=True))
+            if te.size and getattr(e, "terminal", False)]
+    if not last:
+        return None
+    t, i = max(last)
+    return i, t, np.asarray(sol.y_events[i][-1], float)
 
 
 def _fixed(rhs, t_span, y0, t_eval, events, step, memory, method, stepper=None
@@ -137,21 +154,26 @@ def _collect(times, states, per, y0, t0, events, keep=None) -> Integration:
     bad = np.flatnonzero(~np.all(np.isfinite(states), axis=1))
     good = bad[0] if bad.size else times.size  # steps before the first non-finite one
     status, message, end = 0, "fixed-step run finished", times.size
-    stop_at = _scan_events(events, g_old, hits, times, states, mask, good, t0)
-    if stop_at is not None:
+    found = _scan_events(events, g_old, hits, times, states, mask, good, t0)
+    stop = None
+    if found is not None:
+        stop_at, which = found
         status, message, end = 1, "a terminal event", stop_at + 1
         mask[stop_at] = True
+        stop = (which, float(times[stop_at]), states[stop_at])
     elif bad.size:
         status, message, end = -1, "non-finite state", good + 1
         mask[good] = True
     mask[end:] = False
     return Integration(times[mask], states[mask], [np.array(h_) for h_ in hits], status,
-                       message)
+                       message, stop=stop)
 
 
-def _scan_events(events, g_old, hits, times, states, mask, good, t0) -> int | None:
+def _scan_events(events, g_old, hits, times, states, mask, good, t0
+                 ) -> tuple[int, int] | None:
     """Walk the output samples among the first ``good`` steps; refine to the steps of an
-    interval over which an event changes sign. Returns the step of a terminal event."""
+    interval over which an event changes sign. Returns the step of a terminal event and
+    the index of that event."""
     if not events or good == 0:
         return None
     samples = np.flatnonzero(mask[:good])
@@ -163,8 +185,9 @@ def _scan_events(events, g_old, hits, times, states, mask, good, t0) -> int | No
         if any(np.sign(a) != np.sign(b) and b != 0.0 for a, b in zip(g, g_old,
                                                                        strict=True)):
             for j in range(prev + 1, k + 1):
-                if _events(events, g_old, hits, t_prev, times[j], states[j]):
-                    return j
+                which = _events(events, g_old, hits, t_prev, times[j], states[j])
+                if which >= 0:
+                    return j, which
                 t_prev = times[j]
         else:
             g_old[:] = g
@@ -172,14 +195,15 @@ def _scan_events(events, g_old, hits, times, states, mask, good, t0) -> int | No
     return None
 
 
-def _events(events, g_old, hits, ta, tb, yb) -> bool:
-    """Record sign changes of the event functions over ``[ta, tb]``; True if a terminal
-    one fired."""
-    stop = False
+def _events(events, g_old, hits, ta, tb, yb) -> int:
+    """Record sign changes of the event functions over ``[ta, tb]`` (the time by linear
+    interpolation); the index of the first terminal one that fired, else -1."""
+    stop = -1
     for i, e in enumerate(events):
         g = float(e(tb, yb))
         if np.sign(g) != np.sign(g_old[i]) and g_old[i] != 0.0:
             hits[i].append(ta + (tb - ta) * g_old[i] / (g_old[i] - g))
-            stop = stop or bool(getattr(e, "terminal", False))
+            if stop < 0 and getattr(e, "terminal", False):
+                stop = i
         g_old[i] = g
     return stop

@@ -21,6 +21,8 @@ the small-angle coupling is neglected. Details and assumptions: docs/wave-time-d
 
 from __future__ import annotations
 
+import copy
+import dataclasses
 import logging
 
 import numpy as np
@@ -44,6 +46,7 @@ from ..numerics.jacobian import central_jacobian
 from ..physics.shore import GEOMETRY, friction_energy, geometry, shore_loads, shore_samples
 from ..physics.wave_loads import drift, drift_damping, excitation, qtf_drift
 from .base import BaseSystem, Guess, Output
+from .failure import failure_events
 from .vessel_kernel import (
     DRIFT_MODES,
     Model,
@@ -87,6 +90,11 @@ class VesselSystem(BaseSystem):
         self._shore_geo = geometry(case.shore.arrays()) if case.shore is not None else None
         if self._shore_geo is not None and case.trim:  # the jetty lines' too, at rest
             self._trim[2:5] -= self._shore_earth(np.zeros(12), 0.0, 0.0)[0][2:5]
+        self._lines_all = (() if case.mooring is None else
+                           tuple(str(n) for n in case.mooring.arrays()["names"]))
+        self._mbl_all = (np.zeros(0) if case.mooring is None else
+                         case.mooring.arrays()["mbl"].copy())  # [N], in _lines_all order
+        self._broken: tuple[str, ...] = ()  # lines broken in a simulation (failures)
         self._waves(case)
 
     def _waves(self, case: VesselCase) -> None:
@@ -485,8 +493,9 @@ class VesselSystem(BaseSystem):
 
     def outputs(self, y, p=None) -> dict[str, Output]:
         """The horizontal positions over the length scale and, on lines, the fairlead
-        tension of each line [N] (dim ``line``), the largest and its utilisation (the
-        wave elevation, which depends on time, is in :meth:`time_outputs`)."""
+        tension of each line [N] (dim ``line``; 0 for a broken line), its utilisation
+        (tension / MBL), the largest tension and the largest utilisation (the wave
+        elevation, which depends on time, is in :meth:`time_outputs`)."""
         y = np.real(np.asarray(y, float))
         out = {"x_L": Output(y[0] / self.length_m, "1", "x over the length scale"),
                "y_L": Output(y[1] / self.length_m, "1", "y over the length scale")}
@@ -495,12 +504,16 @@ class VesselSystem(BaseSystem):
         ms = self.case.mooring
         if ms is None:
             return out
-        ten = fairlead_tensions6(ms, y[:6].reshape(6, -1))
-        ten = ten.reshape((ten.shape[0],) + y.shape[1:])
-        mbl = ms.arrays()["mbl"].reshape((-1,) + (1,) * (ten.ndim - 1))
+        ten = np.zeros((len(self._lines_all),) + y.shape[1:])
+        intact = [self._lines_all.index(str(n)) for n in ms.arrays()["names"]]
+        ten[intact] = fairlead_tensions6(ms, y[:6].reshape(6, -1)).reshape(
+            (len(intact),) + y.shape[1:])
+        util = ten / self._mbl_all.reshape((-1,) + (1,) * (ten.ndim - 1))
         out.update(fairlead_tension=Output(ten, "N", "fairlead tension of each line", "line"),
+                   line_utilisation=Output(util, "1", "fairlead tension / MBL of each "
+                                                      "line", "line"),
                    tension=Output(ten.max(axis=0), "N", "largest fairlead tension"),
-                   utilisation=Output(np.max(ten / mbl, axis=0), "1",
+                   utilisation=Output(util.max(axis=0), "1",
                                       "largest fairlead tension / MBL"))
         return out
 
@@ -538,16 +551,43 @@ class VesselSystem(BaseSystem):
         return out
 
     def output_coords(self) -> dict[str, list[str]]:
-        """The lines' names (the ``line`` dimension of the tensions), the jetty lines'
-        (``jetty_line``, with their OCIMF ``jetty_line_role``) and the fenders'."""
-        ms, sh = self.case.mooring, self.case.shore
-        out = {} if ms is None else {"line": [str(n) for n in ms.arrays()["names"]]}
+        """The lines' names (the ``line`` dimension of the tensions; broken ones too),
+        the jetty lines' (``jetty_line``, with their OCIMF ``jetty_line_role``) and the
+        fenders'."""
+        sh = self.case.shore
+        out = {"line": list(self._lines_all)} if self.case.mooring is not None else {}
         if sh is not None and sh.lines:
             out["jetty_line"] = [ln.name for ln in sh.lines]
             out["jetty_line_role"] = ("jetty_line", [ln.role for ln in sh.lines])
         if sh is not None and sh.fenders:
             out["fender"] = [f.name for f in sh.fenders]
         return out
+
+    # -- line failures ------------------------------------------------------------------
+    def events(self, p=None, **options) -> list:
+        """The case's line failures still to come (switch events of
+        :mod:`moorsim.system.failure`: ``break_<line>``)."""
+        return failure_events(self.case.failures, self._broken, self.line_tension,
+                              self.line_mbl, self.without_line)
+
+    def line_tension(self, name: str, y: np.ndarray) -> float:
+        """Fairlead tension [N] of the intact line ``name`` at state ``y``."""
+        ms = self.case.mooring
+        k = [str(n) for n in ms.arrays()["names"]].index(name)
+        return float(fairlead_tensions6(ms, np.asarray(y, float)[:6].reshape(6, 1))[k, 0])
+
+    def line_mbl(self, name: str) -> float:
+        """Minimum breaking load [N] of line ``name``."""
+        return float(self._mbl_all[self._lines_all.index(name)])
+
+    def without_line(self, name: str) -> VesselSystem:
+        """This system after line ``name`` broke: its mooring without the line (the
+        compiled sweep too), the ballast trim of the intact mooring kept, outputs still
+        over every line (the broken one's tension 0)."""
+        new = copy.copy(self)
+        new.case = dataclasses.replace(self.case, mooring=self.case.mooring.without([name]))
+        new._broken = (*self._broken, name)
+        return new
 
     def time_outputs(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
         """Wave elevation along a run: at the body (its earth position) and at the case's
