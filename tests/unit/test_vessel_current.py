@@ -63,3 +63,21 @@ def test_a_current_model_without_its_wetted_area_is_refused(tmp_path):
     bad = {k: v for k, v in MODEL.items() if k != "wetted_area_m2"}
     with pytest.raises(CaseError, match="wetted_area_m2"):
         api.load(str(_case(tmp_path, current_model=bad)))
+
+
+def test_a_vessel_at_rest_in_a_current_stays_at_rest(tmp_path):
+    # the start at the equilibrium is at rest over ground (u, v minus the current), and
+    # the radiation is driven by the motion over ground, so nothing moves: measured
+    # 1e-9 m over 200 s (before: the body started at the current's speed over ground and
+    # the fit's steady-state gain loaded it)
+    from moorsim.analysis.simulate import simulate
+    from moorsim.model.case import InitialCondition
+
+    current = {"speed_mps": 1.0, "direction_deg": 30.0}
+    system = api.load(str(_case(tmp_path, current=current, current_model=MODEL))).system
+    x_eq = find_equilibria(system)[0][0]
+    ds = simulate(system, t_end_s=200.0, output_step_s=0.5,
+                  initial=InitialCondition(from_equilibrium=1))  # no decay offsets
+    for k, name in enumerate(("x", "y", "z", "roll", "pitch", "psi")):
+        assert np.max(np.abs(ds[name].values - x_eq[k])) < 1e-6, name
+    assert np.allclose(system.radiation_velocity(x_eq), 0.0, atol=1e-12)

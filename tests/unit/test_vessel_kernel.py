@@ -149,3 +149,13 @@ def test_wave_drift_damping(semi):
     system = VesselSystem(case)
     assert system.stepper("RK4") is not None and system._wdd is not None
     assert _compare(system, _start(system)) < 1e-9
+
+
+def test_a_long_fixed_step_record_keeps_every_sample(sphere):
+    # 3 hours at 0.1 s: every output sample is kept on the uniform grid (a run once lost
+    # whole chunks when the steps' accumulated rounding missed the output times)
+    from moorsim.analysis.simulate import simulate
+
+    ds = simulate(VesselSystem(sphere), t_end_s=3 * 3600.0 + 60.0, output_step_s=0.1)
+    assert ds.time.size == 108601
+    assert np.allclose(np.diff(ds.time.values), 0.1, rtol=1e-9, atol=1e-9)

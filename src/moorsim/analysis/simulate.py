@@ -135,7 +135,8 @@ def _memory(system, method: str, dt: float, step: float | None, t_end: float):
         raise CaseError(f"simulation: with the convolution the end time ({t_end:g} s) must "
                         f"be a multiple of the output step ({dt:g} s)")
     index = np.array([system.state_names.index(v) for v in ("u", "v", "w", "p", "q", "r")])
-    return h, Memory(kernel_half, h, index)
+    return h, Memory(kernel_half, h, index,
+                     velocities=getattr(system, "radiation_velocity", None))
 
 
 def _grid(t_end: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -314,8 +315,9 @@ class _Run:
             for i, hit in enumerate(sol.t_events):
                 self.ev_t += list(hit)
                 self.ev_kind += [self.names[i]] * len(hit)
+            near = 1e-9 * self.dt + 1e-12 * np.abs(outs).max(initial=0.0)
             on_grid = (np.abs(sol.t[:, None] - outs[None, :]).min(axis=1, initial=np.inf)
-                       <= 1e-9 * self.dt)  # not a terminal event's step between samples
+                       <= near)  # not a terminal event's step between samples
             self.ts += list(sol.t[on_grid])
             self.ys += list(sol.y[on_grid])
             if sol.stop is not None:

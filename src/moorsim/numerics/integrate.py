@@ -123,6 +123,7 @@ def _fixed(rhs, t_span, y0, t_eval, events, step, memory, method, stepper=None
         with np.errstate(over="ignore", invalid="ignore"):
             states = scheme(rhs, t0, y0, h, per * outs.size, memory)
         times = t0 + h * np.arange(1, per * outs.size + 1)
+        times[per - 1::per] = outs  # the output times themselves, not t0 + k h rounded
         return _collect(times, states, per, y0, t0, events)
     pieces_t, pieces_y = [], []
     t, y = t0, np.asarray(y0, float)

@@ -60,6 +60,13 @@ class Memory:
     velocity_index: np.ndarray
     buffer: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
     count: int = 0
+    velocities: Callable[[np.ndarray], np.ndarray] | None = None
+
+    def velocity(self, y: np.ndarray) -> np.ndarray:
+        """The six velocities the memory integrates, of state ``y``: ``velocities(y)``
+        where given (e.g. over ground while the state holds them relative to the water),
+        else the states at ``velocity_index``."""
+        return y[self.velocity_index] if self.velocities is None else self.velocities(y)
 
     def append(self, v: np.ndarray) -> None:
         """Add the velocities of the next step point."""
@@ -90,12 +97,12 @@ def rk4(f: Callable, t0: float, y0: np.ndarray, h: float, n_steps: int,
     y = np.asarray(y0, float).copy()
     out = np.empty((n_steps, y.size))
     if memory is not None and memory.count == 0:
-        memory.append(y[memory.velocity_index])
+        memory.append(memory.velocity(y))
 
     def call(t, z, c2):
         if memory is None:
             return f(t, z)
-        return f(t, z, memory.force(c2, z[memory.velocity_index]))
+        return f(t, z, memory.force(c2, memory.velocity(z)))
 
     t = t0
     for k in range(n_steps):
@@ -106,7 +113,7 @@ def rk4(f: Callable, t0: float, y0: np.ndarray, h: float, n_steps: int,
         y = y + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
         t = t0 + (k + 1) * h
         if memory is not None:
-            memory.append(y[memory.velocity_index])
+            memory.append(memory.velocity(y))
         out[k] = y
     return out
 
@@ -132,7 +139,7 @@ def abm4(f: Callable, t0: float, y0: np.ndarray, h: float, n_steps: int,
     def call(t, z, c2):
         if memory is None:
             return f(t, z)
-        return f(t, z, memory.force(c2, z[memory.velocity_index]))
+        return f(t, z, memory.force(c2, memory.velocity(z)))
 
     if n_steps <= 3:
         return out
@@ -150,8 +157,8 @@ def abm4(f: Callable, t0: float, y0: np.ndarray, h: float, n_steps: int,
         y = y + h * (AM4[0] * f_pred + sum(w * d for w, d in zip(AM4[1:], hist[:3],
                                                                   strict=True)))
         if memory is not None:
-            memory.append(y[memory.velocity_index])
-            derivs.append(f(t + h, y, memory.force(0, y[memory.velocity_index])))
+            memory.append(memory.velocity(y))
+            derivs.append(f(t + h, y, memory.force(0, memory.velocity(y))))
         else:
             derivs.append(f(t + h, y))
         derivs = derivs[-4:]
@@ -165,6 +172,6 @@ def _mu_at(memory: Memory, k: int, z: np.ndarray) -> np.ndarray:
     saved = memory.count
     memory.count = saved - (3 - k)
     try:
-        return memory.force(0, z[memory.velocity_index])
+        return memory.force(0, memory.velocity(z))
     finally:
         memory.count = saved

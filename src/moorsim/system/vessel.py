@@ -337,9 +337,29 @@ class VesselSystem(BaseSystem):
         dy[2:6] = nu[2:6]
         dy[6 + self._free] = self._minv @ self.forces(t, y, pv, mu)[self._free]
         dy[self._fixed] = 0.0
-        if self._ss is not None:
-            dy[12:] = self._ss.A @ zr + self._ss.B @ nu
+        if self._ss is not None:  # radiation: the motion over ground (not the current)
+            dy[12:] = self._ss.A @ zr + self._ss.B @ (nu + np.array([cu, cv, 0, 0, 0, 0]))
         return dy
+
+    def radiation_velocity(self, y, p=None) -> np.ndarray:
+        """The six body velocities over ground (body axes) of state ``y``: what radiates
+        waves. The state's ``u, v`` are relative to the water; a steady current moves
+        the water, not the body, and radiates nothing."""
+        pv = self.params(p)
+        y = np.asarray(y, float)
+        rel = pv["current_direction"] - y[5]
+        out = y[6:12].copy()
+        out[0] += pv["current_speed"] * np.cos(rel)
+        out[1] += pv["current_speed"] * np.sin(rel)
+        return out
+
+    def rest_state(self, position, p=None) -> np.ndarray:
+        """At rest over ground at ``position`` (6,): ``u, v`` minus the current in body
+        axes, the radiation memory empty."""
+        y = np.zeros(len(self.state_names))
+        y[:6] = np.asarray(position, float)[:6]
+        y[6:12] = -self.radiation_velocity(y, p) + y[6:12]
+        return y
 
     def residual(self, x, p=None):
         """The state derivative in calm water (waves off, mean loads on)."""

@@ -171,12 +171,15 @@ def _shore(m: Model, y: np.ndarray, f: np.ndarray) -> None:
 @numba.njit(cache=True, inline="always")
 def _radiation(m: Model, y: np.ndarray, dy: np.ndarray, mu: np.ndarray) -> None:
     """The state-space memory force ``mu`` and the (modal) radiation states'
-    derivatives: each block in real modal form, so O(order) per block."""
+    derivatives: each block in real modal form, so O(order) per block. The input is the
+    body's velocity over ground (the state's u, v plus the current in body axes)."""
+    rel = m.current_direction - y[5]
+    cu, cv = m.current_speed * math.cos(rel), m.current_speed * math.sin(rel)
     for a in range(6):
         mu[a] = 0.0
     for b in range(m.blocks.shape[0]):
         i, j, s0, order = m.blocks[b, 0], m.blocks[b, 1], m.blocks[b, 2], m.blocks[b, 3]
-        vj = y[6 + j]
+        vj = y[6 + j] + (cu if j == 0 else (cv if j == 1 else 0.0))
         for r in range(s0, s0 + order):
             dy[12 + r] = (m.ss_diag[r] * y[12 + r] + m.ss_off[r] * y[12 + m.ss_partner[r]]
                           + m.ss_b[r] * vj)
