@@ -45,3 +45,13 @@ def test_gusts_have_the_spectrum_variance_and_a_seed():
     assert np.array_equal(g.phase, again.phase) and g.at(12.3) == again.at(12.3)
     with pytest.raises(CaseError, match="wind.spectrum"):
         wind.gusts("kaimal", u, 10, 0.001, 0.5, seed=1)
+
+
+@pytest.mark.parametrize("spectrum", ["api", "npd", "davenport"])
+def test_no_mean_wind_no_gusts(spectrum):
+    # a case with wind.speed_mps 0 and a gust spectrum (a load case without wind) once
+    # gave NaN gusts (the API peak frequency beta u / z is 0)
+    from moorsim.physics.wind import gusts
+
+    g = gusts(spectrum, 0.0, 50, 0.001, 0.5, seed=1)
+    assert all(g.at(t) == 0.0 for t in np.linspace(0, 100, 11)) and g.std() == 0.0

@@ -48,7 +48,7 @@ def derive(ds: xr.Dataset, t_max: float = 60.0, dt: float = 0.2, ss_error: float
         {v: (out[v].dims, out[v].values, out[v].attrs) for v in new})
     result.attrs["retardation_frequencies_dropped"] = int(ds.sizes["omega"]
                                                          - used.sizes["omega"])
-    return result.merge(fit)
+    return result.merge(fit, compat="no_conflicts")
 
 
 def _trusted(ds: xr.Dataset) -> xr.Dataset:

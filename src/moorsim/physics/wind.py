@@ -91,7 +91,7 @@ def gusts(spectrum: str, u: float, n: int, f_min: float, f_max: float, seed: int
     rng = np.random.default_rng(seed)
     edges = np.linspace(f_min, f_max, n + 1)
     f = edges[:-1] + rng.uniform(size=n) * np.diff(edges)
-    s = {"api": lambda x: api(x, u, z), "npd": lambda x: npd(x, u, z),
-         "davenport": lambda x: davenport(x, u)}[spectrum](f)
-    amp = np.sqrt(2.0 * s * np.diff(edges))
+    s = ({"api": lambda x: api(x, u, z), "npd": lambda x: npd(x, u, z),
+          "davenport": lambda x: davenport(x, u)}[spectrum](f) if u > 0 else np.zeros(n))
+    amp = np.sqrt(2.0 * s * np.diff(edges))  # no mean wind, no gusts
     return Gusts(2.0 * math.pi * f, amp, rng.uniform(0.0, 2.0 * math.pi, size=n))

@@ -1,0 +1,53 @@
+"""The SPM of Wang et al. (2007) (seed 001) as a vessel in wind, waves and current
+(bundled case ``wang2007-spm-waves``: the 289 m tanker's panel database solved by
+moorsim, the buoyed two-segment line of ``wang2007-spm-buoy-line``).
+
+What this shows, honestly: the paper's Table 3 static offsets and tensions are NOT
+reproduced. They need a mean load of about 1208 kN on the tanker in load case A (the
+load that holds the line's fitted EA at X = 5.62 m, 1288 kN); moorsim's load models,
+with the paper's environment and ESTIMATED wind areas and current model (the paper
+gives neither, nor its drift), put 312 kN on it: wind 205 kN (OCIMF loaded VLCC,
+A_F 1100 m^2), current 13 kN (Leite et al. 1998, following current), mean wave drift
+94 kN (far field, moorsim's parametric hull). The numbers below are therefore
+REGRESSION SNAPSHOTS of moorsim's own answer (to 1e-3), with the paper's beside them;
+closing the gap needs the paper's load coefficients, which it does not give."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from moorsim import api
+from moorsim.analysis.equilibria import find_equilibria
+from moorsim.lines.statics6 import fairlead_tensions6
+
+#: load case: overrides, moorsim (X [m], T [kN]), the paper's Table 3 (X [m], T [kN])
+CASES = {"A": ([], (2.372, 332.8), (5.62, 1288.2)),
+         "B": (["current.speed_mps=0.0"], (2.322, 318.8), (5.21, 830.9)),
+         "C": (["wind.speed_mps=0.0"], (1.446, 113.8), (5.45, 1093.9))}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_table3_static_offsets_regression_snapshot(case):
+    overrides, ours, paper = CASES[case]
+    system = api.load("wang2007-spm-waves", overrides).system
+    x = find_equilibria(system)[0][0]
+    tension = fairlead_tensions6(system.case.mooring, x[:6].reshape(6, 1))[0, 0] / 1e3
+    assert x[0] == pytest.approx(ours[0], rel=1e-3)
+    assert tension == pytest.approx(ours[1], rel=1e-3)
+    assert x[0] < paper[0] and tension < paper[1]  # the gap stated above, not closed
+    # collinear loads: next to no sway or yaw (the panel drift's asymmetric noise: 30 N/m^2
+    # of sway drift at 0 deg; measured |y| 0.044 m, |psi| 6e-8 rad)
+    assert abs(x[1]) < 0.1 and abs(x[5]) < 1e-3
+
+
+def test_the_mean_loads_behind_case_a():
+    # the breakdown quoted in the module docstring, at the case A equilibrium
+    system = api.load("wang2007-spm-waves").system
+    x = find_equilibria(system)[0][0]
+    drift = system._mean_drift(x[:6])[0] / 1e3
+    pv = {**system.params(), "wave_scale": 0.0}
+    wind_current = system._current_wind(0.0, x[6:12], x[5], pv)[0] / 1e3
+    assert drift == pytest.approx(94.2, rel=1e-2)
+    assert wind_current == pytest.approx(218.0, rel=1e-2)  # wind 204.8 + current 13.1
+    assert np.isfinite(drift + wind_current)
