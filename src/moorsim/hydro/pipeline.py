@@ -25,7 +25,9 @@ LOG = logging.getLogger(__name__)
 def derive(ds: xr.Dataset, t_max: float = 60.0, dt: float = 0.2, ss_error: float = 0.05,
            ss_max_order: int = 20) -> xr.Dataset:
     """The database with ``retardation``, ``added_mass_inf``, ``consistency_*`` and the
-    ``ss_*`` state-space variables added."""
+    ``ss_*`` state-space variables added (those of an earlier derivation, e.g. a
+    ``moorsim hydro`` output given as a database, replaced)."""
+    ds = _underived(ds)
     finite = np.isfinite(ds.omega.values) & (ds.omega.values > 0)
     if finite.sum() < 3:
         raise CaseError(f"the database has {int(finite.sum())} finite frequencies; "
@@ -49,6 +51,19 @@ def derive(ds: xr.Dataset, t_max: float = 60.0, dt: float = 0.2, ss_error: float
     result.attrs["retardation_frequencies_dropped"] = int(ds.sizes["omega"]
                                                          - used.sizes["omega"])
     return result.merge(fit, compat="no_conflicts")
+
+
+DERIVED = ("retardation", "added_mass_inf_ogilvie", "added_mass_inf", "added_mass_inf_check",
+           "consistency_added_mass", "consistency_damping")
+
+
+def _underived(ds: xr.Dataset) -> xr.Dataset:
+    """The database without the products of an earlier :func:`derive`."""
+    drop = [v for v in ds.data_vars if v in DERIVED or str(v).startswith("ss_")]
+    out = ds.drop_vars(drop)
+    unused = [c for c in ("time", "ss_state", "ss_state_from") if c in out.coords
+              and not any(c in out[v].dims for v in out.data_vars)]
+    return out.drop_vars(unused)
 
 
 def _trusted(ds: xr.Dataset) -> xr.Dataset:
