@@ -80,7 +80,11 @@ def _blowup(system):
     def blowup(t, y):
         return BLOWUP - float(np.max(np.abs(y[idx]) / scales))
 
+    def many(t, y):  # at many samples at once (n, states)
+        return BLOWUP - np.max(np.abs(y[:, idx]) / scales, axis=1)
+
     blowup.terminal = True
+    blowup.many = many
     return blowup
 
 
@@ -209,6 +213,19 @@ def _pieces(t0: float, times: np.ndarray) -> list[np.ndarray]:
     return [times[a:b] for a, b in zip(cuts[:-1], cuts[1:], strict=True) if b > a]
 
 
+def _on_grid(t: np.ndarray, outs: np.ndarray, tol: float) -> np.ndarray:
+    """Which of the times ``t`` [s] are output times ``outs`` (ascending), within
+    ``tol`` plus the rounding of their size (a terminal event's step between samples is
+    not one); O(n log n)."""
+    if not outs.size or not t.size:
+        return np.zeros(t.size, bool)
+    near = tol + 1e-12 * float(np.abs(outs).max())
+    k = np.clip(np.searchsorted(outs, t), 1, outs.size - 1) if outs.size > 1 else \
+        np.zeros(t.size, int)
+    gap = np.minimum(np.abs(t - outs[k]), np.abs(t - outs[np.maximum(k - 1, 0)]))
+    return gap <= near
+
+
 class _Run:
     """One run in progress: the system in force with its integration tools, the current
     time and state, the output samples, events and switches so far."""
@@ -315,9 +332,7 @@ class _Run:
             for i, hit in enumerate(sol.t_events):
                 self.ev_t += list(hit)
                 self.ev_kind += [self.names[i]] * len(hit)
-            near = 1e-9 * self.dt + 1e-12 * np.abs(outs).max(initial=0.0)
-            on_grid = (np.abs(sol.t[:, None] - outs[None, :]).min(axis=1, initial=np.inf)
-                       <= near)  # not a terminal event's step between samples
+            on_grid = _on_grid(sol.t, outs, 1e-9 * self.dt)
             self.ts += list(sol.t[on_grid])
             self.ys += list(sol.y[on_grid])
             if sol.stop is not None:

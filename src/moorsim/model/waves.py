@@ -47,18 +47,22 @@ class WaveComponents:
         t = np.atleast_1d(np.asarray(t, float))
         return self.elevation_along(t, np.full(t.shape, float(x)), np.full(t.shape, float(y)))
 
-    def elevation_along(self, t, x, y, block: int = 2048) -> np.ndarray:
+    def elevation_along(self, t, x, y) -> np.ndarray:
         """Wave elevation [m] at the moving earth points (x[i], y[i]) at times t[i] [s]
-        (in blocks of ``block`` samples: bounded memory)."""
-        t, x, y = (np.asarray(a, float) for a in (t, x, y))
-        kx, ky = self.wavenumber * np.cos(self.direction), self.wavenumber * np.sin(
-            self.direction)
+        (compiled: :func:`moorsim.numerics.trig.cosine_sum_along`; numpy's cosines
+        beyond the vector cosine's exact range)."""
+        from ..numerics.trig import LIMIT, cosine_sum_along
+
+        t, x, y = (np.ascontiguousarray(a, float) for a in (t, x, y))
         out = np.empty(t.size)
-        for i in range(0, t.size, block):
-            sl = slice(i, i + block)
-            ph = (np.outer(x[sl], kx) + np.outer(y[sl], ky) - np.outer(t[sl], self.omega)
-                  + self.phase)
-            out[sl] = np.cos(ph) @ self.amplitude
+        if t.size and float(np.max(np.abs(t))) * float(np.max(self.omega)) < 0.5 * LIMIT:
+            cosine_sum_along(t, x, y, self.omega, self.amplitude, self.wavenumber,
+                             self.direction, self.phase, out)
+        else:
+            for i in range(t.size):
+                out[i] = np.cos(self.phase + self.wavenumber * (
+                    x[i] * np.cos(self.direction) + y[i] * np.sin(self.direction))
+                    - self.omega * t[i]) @ self.amplitude
         return out * self.ramp(t)
 
     def hs(self) -> float:

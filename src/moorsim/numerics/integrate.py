@@ -170,6 +170,21 @@ def _collect(times, states, per, y0, t0, events, keep=None) -> Integration:
                        message, stop=stop)
 
 
+def _quiet_samples(events, g_old, times, states, samples) -> int:
+    """How many leading samples no event changes sign over, where every event can be
+    evaluated on many samples at once (``e.many(t, y)``); ``g_old`` is moved to the last
+    of them. 0 when an event cannot."""
+    if not all(hasattr(e, "many") for e in events) or samples.size == 0:
+        return 0
+    g = np.column_stack([e.many(times[samples], states[samples]) for e in events])
+    prev = np.vstack([np.asarray(g_old, float)[None, :], g[:-1]])
+    change = np.any((np.sign(g) != np.sign(prev)) & (prev != 0.0), axis=1)
+    quiet = int(np.argmax(change)) if change.any() else samples.size
+    if quiet:
+        g_old[:] = list(g[quiet - 1])
+    return quiet
+
+
 def _scan_events(events, g_old, hits, times, states, mask, good, t0
                  ) -> tuple[int, int] | None:
     """Walk the output samples among the first ``good`` steps; refine to the steps of an
@@ -181,6 +196,10 @@ def _scan_events(events, g_old, hits, times, states, mask, good, t0
     if samples.size == 0 or samples[-1] != good - 1:
         samples = np.append(samples, good - 1)
     prev, t_prev = -1, t0
+    skip = _quiet_samples(events, g_old, times, states, samples)
+    if skip:  # no sign change before sample ``skip``: start the walk there
+        prev, t_prev = samples[skip - 1], times[samples[skip - 1]]
+        samples = samples[skip:]
     for k in samples:
         g = [float(e(times[k], states[k])) for e in events]
         if any(np.sign(a) != np.sign(b) and b != 0.0 for a, b in zip(g, g_old,

@@ -38,3 +38,21 @@ def sincos_into(x: np.ndarray, c: np.ndarray, s: np.ndarray) -> None:
         sv = sr if (q & 1) == 0 else cr
         c[i] = cv if (q == 0 or q == 3) else -cv
         s[i] = sv if q < 2 else -sv
+
+
+@numba.njit(cache=True)
+def cosine_sum_along(t, x, y, omega, amp, k, beta, phase, out) -> None:
+    """``out[i] = sum_j a_j cos(phi_j + k_j (x_i cos beta_j + y_i sin beta_j) -
+    omega_j t_i)`` (a sum of travelling waves at moving points, e.g. the wave elevation
+    [m] with t [s], x, y [m]; |phases| < :data:`LIMIT`)."""
+    n = omega.size
+    cb, sb = np.cos(beta), np.sin(beta)
+    ph, c, s = np.empty(n), np.empty(n), np.empty(n)
+    for i in range(t.size):
+        for j in range(n):
+            ph[j] = phase[j] + k[j] * (x[i] * cb[j] + y[i] * sb[j]) - omega[j] * t[i]
+        sincos_into(ph, c, s)
+        acc = 0.0
+        for j in range(n):
+            acc += amp[j] * c[j]
+        out[i] = acc

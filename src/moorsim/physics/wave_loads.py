@@ -347,3 +347,4 @@ def drift_damping(psi: float, omega, amp, beta, table, d_omega, d_beta, heading,
         for a in range(6):
             out[a, 0] += f * (4.0 * c * t[a] + omega[j] * c * tw[a] - 2.0 * s * tb[a])
             out[a, 1] += f * (4.0 * s * t[a] + omega[j] * s * tw[a] + 2.0 * c * tb[a])
+
