@@ -11,6 +11,7 @@ import numpy as np
 from numba import njit
 
 from ..physics.catenary_kernel import oriented
+from ..physics.shore import add_force_at
 
 
 @njit(cache=True, error_model="numpy")
@@ -60,11 +61,5 @@ def loads6_warm(q, fair, anchor, L, ea, w, cb, out, guess) -> int:
         g[4], g[5], g[6], g[7] = kk[0, 0], kk[0, 1], kk[1, 0], kk[1, 1]
         worst = min(worst, code)
         ux, uy = (dx / xf, dy / xf) if xf > 0 else (1.0, 0.0)
-        f0, f1, f2 = -r[0] * ux, -r[0] * uy, -r[1]
-        out[0] += f0
-        out[1] += f1
-        out[2] += f2
-        out[3] += arm[1] * f2 - arm[2] * f1
-        out[4] += arm[2] * f0 - arm[0] * f2
-        out[5] += arm[0] * f1 - arm[1] * f0
+        add_force_at(out, arm, -r[0] * ux, -r[0] * uy, -r[1])
     return worst

@@ -80,7 +80,7 @@ def series_split(e: float, wire: int, tail: int, ckind, cx, ct, cn, cc):
 
 
 @numba.njit(cache=True)
-def _add(out: np.ndarray, arm: np.ndarray, f0: float, f1: float, f2: float) -> None:
+def add_force_at(out: np.ndarray, arm: np.ndarray, f0: float, f1: float, f2: float) -> None:
     """Force (f0, f1, f2) at ``arm`` from the reference point, added to ``out`` (6,)."""
     out[0] += f0
     out[1] += f1
@@ -106,7 +106,7 @@ def jetty_loads(pos, rot, chock, bollard, length, n_par, wire, tail, ckind, cx, 
                                     cc)[0]
         tension[i] = t
         if dist > 0.0 and t > 0.0:
-            _add(out, arm, t * d0 / dist, t * d1 / dist, t * d2 / dist)
+            add_force_at(out, arm, t * d0 / dist, t * d1 / dist, t * d2 / dist)
 
 
 @numba.njit(cache=True)
@@ -138,7 +138,7 @@ def fender_loads(pos, rot, vel, omega, contact, panel, normal, fcurve, mu, veps,
         force[i] = fn
         power[i] = c * s * s
         if fn > 0.0:
-            _add(out, arm, fn * n[0] - c * vt[0], fn * n[1] - c * vt[1],
+            add_force_at(out, arm, fn * n[0] - c * vt[0], fn * n[1] - c * vt[1],
                  fn * n[2] - c * vt[2])
 
 

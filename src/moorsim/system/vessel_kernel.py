@@ -138,14 +138,21 @@ def _earth_loads(m: Model, pos: np.ndarray, f: np.ndarray, lines: np.ndarray) ->
                            m.guess)
         for a in range(6):
             e[a] += lines[a]
-    c, s = math.cos(pos[5]), math.sin(pos[5])
+    _add_turned(f, e, pos[5])
+    return code
+
+
+@numba.njit(cache=True, inline="always")
+def _add_turned(f: np.ndarray, e: np.ndarray, psi: float) -> None:
+    """The earth-axes load ``e`` (6,) turned into body axes by the heading ``psi``
+    [rad], added to ``f``."""
+    c, s = math.cos(psi), math.sin(psi)
     f[0] += c * e[0] + s * e[1]
     f[1] += -s * e[0] + c * e[1]
     f[2] += e[2]
     f[3] += c * e[3] + s * e[4]
     f[4] += -s * e[3] + c * e[4]
     f[5] += e[5]
-    return code
 
 
 @numba.njit(cache=True, inline="always")
@@ -159,13 +166,7 @@ def _shore(m: Model, y: np.ndarray, f: np.ndarray) -> None:
                 m.sh_length, m.sh_n_par, m.sh_wire, m.sh_tail, m.sh_contact, m.sh_panel,
                 m.sh_normal, m.sh_fcurve, m.sh_mu, m.sh_veps, m.sh_ckind, m.sh_cx,
                 m.sh_ct, m.sh_cn, m.sh_cc, e, ten, fn, pw)
-    c, s = math.cos(y[5]), math.sin(y[5])
-    f[0] += c * e[0] + s * e[1]
-    f[1] += -s * e[0] + c * e[1]
-    f[2] += e[2]
-    f[3] += c * e[3] + s * e[4]
-    f[4] += -s * e[3] + c * e[4]
-    f[5] += e[5]
+    _add_turned(f, e, y[5])
 
 
 @numba.njit(cache=True, inline="always")
