@@ -67,3 +67,16 @@ def test_a_vessel_run_on_lines_writes_their_tensions():
     assert list(ds.line.values) == ["L1", "L2", "L3"]
     assert np.allclose(ds.tension.values, ds.fairlead_tension.values.max(axis=0))
     assert "tension_L1" in ds.statistics.channel.values
+
+
+def test_compiled_tensions_equal_the_vectorised_reference(semi):
+    # the warm-started compiled tensions along a path of 200 states against the
+    # vectorised catenary: measured 3e-13 relative
+    from moorsim.lines.statics6 import _tensions_reference, fairlead_tensions6
+
+    rng = np.random.default_rng(2)
+    path = np.cumsum(rng.normal(0, 0.3, (6, 200)) * np.array([[1, 1, 0.1, 0.002, 0.002,
+                                                                 0.01]]).T, axis=1)
+    got = fairlead_tensions6(semi.case.mooring, path)
+    ref = _tensions_reference(semi.case.mooring, path)
+    assert np.allclose(got, ref, rtol=1e-9, atol=0.0)

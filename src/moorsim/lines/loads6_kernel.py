@@ -63,3 +63,41 @@ def loads6_warm(q, fair, anchor, L, ea, w, cb, out, guess) -> int:
         ux, uy = (dx / xf, dy / xf) if xf > 0 else (1.0, 0.0)
         add_force_at(out, arm, -r[0] * ux, -r[0] * uy, -r[1])
     return worst
+
+
+@njit(cache=True, error_model="numpy")
+def tensions6(q, fair, anchor, L, ea, w, cb, out) -> int:
+    """Fairlead tension [N] of every line at every state, into ``out`` (n_lines, n):
+    ``q`` (6, n) states as :func:`loads6` takes them, each line warm-started from its
+    solution at the previous state. Returns the first state index a line could not be
+    solved at (the reference must take it and the rest), or n."""
+    guess = np.zeros((L.size, 8))
+    r = np.empty(5)
+    kk = np.empty((2, 2))
+    work = np.empty(6)
+    for k in range(q.shape[1]):
+        qk = q[:, k]
+        cr, sr = math.cos(qk[3]), math.sin(qk[3])
+        cp, sp = math.cos(qk[4]), math.sin(qk[4])
+        cy, sy = math.cos(qk[5]), math.sin(qk[5])
+        rot = np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                        [-sp, cp * sr, cp * cr]])
+        for i in range(L.size):
+            arm = rot @ fair[i]
+            dx = qk[0] + arm[0] - anchor[i, 0]
+            dy = qk[1] + arm[1] - anchor[i, 1]
+            xf = math.hypot(dx, dy)
+            zf = qk[2] + arm[2] - anchor[i, 2]
+            g = guess[i]
+            h0, v0 = 0.0, 0.0
+            if g[0] > 0.0:
+                h0 = g[0] + g[4] * (xf - g[2]) + g[5] * (zf - g[3])
+                v0 = g[1] + g[6] * (xf - g[2]) + g[7] * (zf - g[3])
+            if zf < min(cb[i], 0.0) or oriented(xf, zf, L[i], ea[i], w[i], cb[i], r, kk,
+                                                work, h0, v0) < 0:
+                return k
+            g[0], g[1], g[2], g[3] = r[0], r[1], xf, zf
+            g[4], g[5], g[6], g[7] = kk[0, 0], kk[0, 1], kk[1, 0], kk[1, 1]
+            out[i, k] = math.hypot(r[0], r[1])
+    return q.shape[1]

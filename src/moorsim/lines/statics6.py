@@ -64,9 +64,25 @@ def mooring_load6(ms: MooringSystem, q) -> np.ndarray:
 
 def fairlead_tensions6(ms: MooringSystem, q) -> np.ndarray:
     """Fairlead tension [N] (n_lines, n) of every line at the n states ``q`` (6, n)
-    (m, rad; earth position and heading of the reference point): the catenaries of all
-    lines at all states in one vectorised solve (multi-segment lines one by one)."""
-    q = np.asarray(q, float).reshape(6, -1)
+    (m, rad; earth position and heading of the reference point): single-segment lines by
+    the compiled, warm-started :func:`moorsim.lines.loads6_kernel.tensions6`, from the
+    first state it cannot solve on (and for multi-segment lines or a turret) by the
+    vectorised reference :func:`_tensions_reference`."""
+    from .loads6_kernel import tensions6
+
+    q = np.ascontiguousarray(np.asarray(q, float).reshape(6, -1))
+    a = ms.arrays()
+    if a["multi"].any() or ms.turret is not None or not a["L"].size:
+        return _tensions_reference(ms, q)
+    out = np.empty((a["L"].size, q.shape[1]))
+    done = tensions6(q, a["fair"], a["anchor"], a["L"], a["ea"], a["w"], a["cb"], out)
+    if done < q.shape[1]:
+        out[:, done:] = _tensions_reference(ms, q[:, done:])
+    return out
+
+
+def _tensions_reference(ms: MooringSystem, q: np.ndarray) -> np.ndarray:
+    """:func:`fairlead_tensions6` by the vectorised catenary (names a failing line)."""
     a = ms.arrays()
     local = a["fair"].copy()
     if ms.turret is not None:
