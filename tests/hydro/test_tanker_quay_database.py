@@ -1,6 +1,6 @@
 """The van Oortmerssen tanker beside a quay: the time-domain products and their
 consistency from the stored frequency-domain database of the bundled case
-(tests/data/vanoortmerssen_tanker_quay_db.nc, written by ``moorsim hydro
+(src/moorsim/cases/data/vanoortmerssen-tanker-quay.nc, bundled: written by ``moorsim hydro
 vanoortmerssen-tanker-quay``: 1560 panels + lid, 22.68 m depth, wall 16.5 m from the
 ship's side, 90 frequencies 0.02-1.2 rad/s plus infinity; the solve takes ~20 min on 2
 cores, so CI derives from the stored solution; the short-grid solve is in
@@ -17,7 +17,8 @@ from moorsim.hydro.database import read_database
 from moorsim.hydro.pipeline import derive
 from moorsim.hydro.retardation import rebuild
 
-DATA = Path(__file__).parents[1] / "data" / "vanoortmerssen_tanker_quay_db.nc"
+DATA = (Path(__file__).parents[2] / "src" / "moorsim" / "cases" / "data"
+        / "vanoortmerssen-tanker-quay.nc")
 MAT = ("influenced_dof", "radiating_dof")
 
 

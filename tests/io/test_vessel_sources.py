@@ -14,7 +14,8 @@ from moorsim import api
 from moorsim.analysis.frequency import rao
 from moorsim.errors import CaseError
 
-DB = Path(__file__).resolve().parents[1] / "data" / "vanoortmerssen_tanker_quay_db.nc"
+DB = (Path(__file__).resolve().parents[2] / "src" / "moorsim" / "cases" / "data"
+      / "vanoortmerssen-tanker-quay.nc")
 CASE = {"kind": "vessel", "name": "tanker-at-quay",
         "hydro": {"database": "db.nc", "kernel_t_max_s": 60.0, "kernel_dt_s": 0.2,
                   "state_space_error": 0.05},

@@ -93,3 +93,19 @@ def test_the_elevation_along_a_path_is_the_sum_of_its_components():
                            - w.omega * s) @ w.amplitude
                     for s, a, b in zip(t, x, y, strict=True)])
     assert np.allclose(w.elevation_along(t, x, y), ref * w.ramp(t), rtol=0, atol=1e-11)
+
+
+def test_equal_width_bands_are_van_oortmerssens_comb():
+    # seed 003/004: 15 components in constant-width bands, 0.425-1.125 rad/s; the bands
+    # [0.4, 1.15] have centres 0.425, 0.475, ..., 1.125 = 0.05 (8.5 + i): after
+    # 2 pi / 0.05 = 125.66 s every component has turned by an odd multiple of pi (the
+    # record changes sign), after 251.3 s it repeats
+    spec = lambda x: wv.pierson_moskowitz(x, 2.6, 8.9 / 0.7718)  # noqa: E731
+    c = wv.irregular(spec, 15, 0.4, 1.15, seed=3, method="equal-width")
+    assert np.allclose(c.omega, 0.425 + 0.05 * np.arange(15), rtol=0, atol=1e-12)
+    assert np.allclose(c.amplitude, np.sqrt(2 * spec(c.omega) * 0.05), rtol=1e-12)
+    t, period = np.array([17.0]), 2 * math.pi / 0.05
+    here = c.elevation(t, 0.0, 0.0)[0]
+    assert abs(here) > 0.05  # measured 0.0848 m
+    assert c.elevation(t + period, 0.0, 0.0)[0] == pytest.approx(-here, abs=1e-9)
+    assert c.elevation(t + 2 * period, 0.0, 0.0)[0] == pytest.approx(here, abs=1e-9)

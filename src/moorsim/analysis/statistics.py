@@ -22,20 +22,38 @@ import xarray as xr
 from scipy import signal, stats
 
 STATISTICS = ("mean", "std", "sda", "max", "min", "tz", "n_peaks", "mpm_rayleigh",
-              "mpm_weibull", "weibull_shape")
+              "mpm_weibull", "weibull_shape", "h13")
 LONG_NAMES = {"mean": "mean", "std": "standard deviation",
               "sda": "significant double amplitude (4 sigma)", "max": "maximum",
               "min": "minimum", "tz": "mean zero-up-crossing period [s]",
               "n_peaks": "number of peaks (cycles about the mean)",
               "mpm_rayleigh": "most probable maximum for the duration (Rayleigh)",
               "mpm_weibull": "most probable maximum for the duration (Weibull fit)",
-              "weibull_shape": "shape of the Weibull fitted to the peaks"}
+              "weibull_shape": "shape of the Weibull fitted to the peaks",
+              "h13": "significant double amplitude of the record: the mean of the "
+                     "highest third of the cycles' crest-to-trough heights (zero "
+                     "up-crossings of the mean)"}
+
+
+def _cycles(x: np.ndarray) -> list[np.ndarray]:
+    """The record between successive up-crossings of zero."""
+    up = np.flatnonzero((x[:-1] < 0) & (x[1:] >= 0))
+    return [x[a:b] for a, b in zip(up[:-1], up[1:], strict=True)]
 
 
 def _peaks(x: np.ndarray) -> np.ndarray:
     """Largest excursion above zero between successive up-crossings of zero."""
-    up = np.flatnonzero((x[:-1] < 0) & (x[1:] >= 0))
-    return np.array([x[a:b].max() for a, b in zip(up[:-1], up[1:], strict=True)])
+    return np.array([c.max() for c in _cycles(x)])
+
+
+def h13(x: np.ndarray) -> float:
+    """Significant double amplitude of a record [its unit]: the mean of the highest third
+    of its cycles' crest-to-trough heights, cycles between zero up-crossings of its mean
+    (the thesis's F1/3 of seeds 003/004; 4 sigma only for a narrow-band Gaussian record).
+    NaN with fewer than 3 cycles."""
+    x = np.asarray(x, float)
+    heights = np.sort([c.max() - c.min() for c in _cycles(x - x.mean())])[::-1]
+    return float(np.mean(heights[: heights.size // 3])) if heights.size >= 3 else math.nan
 
 
 def channel(t: np.ndarray, x: np.ndarray) -> dict[str, float]:
@@ -50,6 +68,7 @@ def channel(t: np.ndarray, x: np.ndarray) -> dict[str, float]:
     out.update(tz=duration / n if n else math.nan, n_peaks=float(n))
     out["mpm_rayleigh"] = (mean + std * math.sqrt(2.0 * math.log(n)) if n > 1 else math.nan)
     out["mpm_weibull"], out["weibull_shape"] = _weibull(peaks, mean)
+    out["h13"] = h13(x) if std > 0 else math.nan
     return out
 
 

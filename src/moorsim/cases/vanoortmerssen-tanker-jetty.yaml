@@ -2,8 +2,15 @@
 # in water 1.2 times its draft: four lines (each two wires with nylon tails, pretension
 # 20 tf) and two stiff fenders (linear, 1575 tf/m), as in the thesis's moored-ship
 # tests; its open-water panel-method database (the hydro case
-# vanoortmerssen-tanker-shallow: solved by Capytaine on the first load, about 3 minutes
-# here, then cached), in the irregular beam sea of the thesis's tests.
+# vanoortmerssen-tanker-shallow with its far-field mean drift, solved by `moorsim hydro
+# vanoortmerssen-tanker-shallow --set inertia.radii_of_gyration_m=[16.5,77.5,77.5] -o
+# ...` (the body's radii below) in 9.5 minutes here, and bundled), in the thesis's
+# irregular sea (Hs 2.6 m, mean period 8.9 s, 15 components in constant-width bands
+# 0.425-1.125 rad/s; the spectrum's shape is not in the OCR: Pierson-Moskowitz,
+# T1 = 0.772 Tp). Beside a closed quay: --set
+# hydro.database=data/vanoortmerssen-tanker-quay.nc --set hydro.kernel_t_max_s=150
+# --set waves.drift=none
+# (the hydro case vanoortmerssen-tanker-quay, solved and bundled; no drift there).
 # Body as vanoortmerssen-tanker-free (Table I; radii of gyration ESTIMATED).
 # Layout ESTIMATED (the thesis's Fig. 5/6 numbers survive the OCR only in part): the
 # starboard side (y = -B/2 = -23.585 m) against two breasting-dolphin fenders at
@@ -22,7 +29,7 @@ name: vanoortmerssen-tanker-jetty
 description: van Oortmerssen's 200 000 dwt tanker at an open jetty on four lines and two fenders, beam sea
 source: van Oortmerssen 1976/1977 (seeds 003/004); layout, line and fender curves ESTIMATED (see comments)
 hydro:
-  case: vanoortmerssen-tanker-shallow
+  database: data/vanoortmerssen-tanker-shallow.nc   # the hydro case, solved
   kernel_t_max_s: 60.0
   kernel_dt_s: 0.2
   state_space_error: 0.05
@@ -54,13 +61,15 @@ mooring:
 waves:
   spectrum: pierson-moskowitz
   hs_m: 2.6
-  tp_s: 11.5
-  direction_deg: 90.0
-  n_components: 100
-  omega_range_radps: [0.3, 1.2]
+  tp_s: 11.53                     # mean period T1 8.9 s
+  direction_deg: 90.0             # beam sea from the jetty side (thesis alpha = 90 deg)
+  n_components: 15                # the thesis's: bands [0.4, 1.15], centres 0.425-1.125
+  discretisation: equal-width
+  omega_range_radps: [0.4, 1.15]
   seed: 1
   ramp_s: 60.0
+  drift: newman                   # the thesis's Table 5.2 runs had none (waves.drift=none)
 simulation:
-  t_end_s: 1800.0
+  t_end_s: 2500.0                 # as the thesis's computations; the first 400 s dropped
   output_step_s: 0.2
-  statistics_skip_s: 60.0
+  statistics_skip_s: 400.0

@@ -128,9 +128,10 @@ class WavesSpec(Strict):
         200, description="frequency components")
     omega_range_radps: Annotated[list[Positive], Field(min_length=2, max_length=2)] = Field(
         [0.2, 2.5], description="frequency range of the components [rad/s]")
-    discretisation: Literal["equal-area", "random"] = Field(
-        "equal-area", description="component frequencies: bins of equal energy, or random "
-                                  "in equal bins")
+    discretisation: Literal["equal-area", "random", "equal-width"] = Field(
+        "equal-area", description="component frequencies: bins of equal energy, random "
+                                  "in equal bins, or the centres of equal bins (the "
+                                  "record repeats after 2 pi / bin width)")
     seed: Annotated[int, Field(ge=0)] = Field(1, description="seed of the random phases")
     ramp_s: NonNegative = Field(0.0, description="start-up ramp of the wave loads [s]")
     drift: Literal["mean", "newman", "qtf", "none"] = Field(

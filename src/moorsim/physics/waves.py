@@ -153,20 +153,22 @@ def regular(height: float, period: float, direction: float = 0.0, phase: float =
 def _bins(spectrum: Callable, n: int, w_min: float, w_max: float, method: str,
           rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     """Frequencies and bin widths of ``n`` components: ``equal-area`` (bins of equal
-    energy, each component at its bin's energy centroid) or ``random`` (equal-width bins,
-    each component at a uniformly random frequency within its bin)."""
+    energy, each component at its bin's energy centroid), ``random`` (equal-width bins,
+    each component at a uniformly random frequency within its bin) or ``equal-width``
+    (equal-width bins, each component at its bin's centre: van Oortmerssen's
+    constant-width bands; the record repeats after 2 pi / dw)."""
     fine = np.linspace(w_min, w_max, max(20 * n, 4001))
     s = spectrum(fine)
     if not np.all(np.isfinite(s)) or np.any(s < 0):
         raise CaseError("waves: the spectrum is not finite and non-negative on "
                         f"[{w_min:g}, {w_max:g}] rad/s")
-    if method == "random":
+    if method in ("random", "equal-width"):
         edges = np.linspace(w_min, w_max, n + 1)
-        w = edges[:-1] + rng.uniform(size=n) * np.diff(edges)
-        return w, np.diff(edges)
+        share = rng.uniform(size=n) if method == "random" else np.full(n, 0.5)
+        return edges[:-1] + share * np.diff(edges), np.diff(edges)
     if method != "equal-area":
         raise CaseError(f"waves.discretisation: {method!r} is not allowed; allowed: "
-                        "equal-area, random")
+                        "equal-area, random, equal-width")
     cum = np.concatenate([[0.0], np.cumsum(0.5 * (s[1:] + s[:-1]) * np.diff(fine))])
     if cum[-1] <= 0:
         raise CaseError("waves: the spectrum has no energy in the frequency range")
