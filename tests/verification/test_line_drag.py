@@ -52,3 +52,41 @@ def test_system_drag_damps_vessel_motion():
     assert yaw[2] < 0
     # moving with the current: no relative velocity, no drag
     assert np.allclose(system_drag(mooring.mooring, loads, q, (0.5, 0.2, 0.0), (0.5, 0.2)), 0)
+
+
+def test_six_dof_line_drag_dissipates_and_agrees_with_the_planar_model():
+    # the IEA-15 semi's three catenary lines: in pure surge (no rotation) every fairlead
+    # moves with the body, as in the planar model of system_drag, so the two agree
+    # (measured 2e-16 relative; not exactly 0 through the shape's sampling); a
+    # rotation adds each fairlead's own velocity, and the drag always takes power out
+    from moorsim import api
+    from moorsim.lines.drag import line_drag6
+
+    ms = api.load("iea15-semi-decay").system.case.mooring
+    q = np.zeros(6)
+    surge = line_drag6(ms, q, np.array([1.0, 0, 0, 0, 0, 0]))
+    assert surge[0] < 0 and abs(surge[1]) < 1e-6 * abs(surge[0])
+    assert np.allclose(line_drag6(ms, q, np.array([2.0, 0, 0, 0, 0, 0])), 4 * surge)
+    rng = np.random.default_rng(3)
+    for _ in range(20):  # F . v + M . omega < 0 for any motion (earth axes, psi = 0)
+        nu = rng.normal(size=6) * np.array([1, 1, 0.3, 0.02, 0.02, 0.02])
+        f = line_drag6(ms, q, nu)
+        assert f[:3] @ nu[:3] + f[3:] @ nu[3:] < 0
+    assert np.allclose(line_drag6(ms, q, np.zeros(6)), 0.0)
+
+
+def test_line_drag_damps_the_semi_in_the_time_domain():
+    # the decay from 8 m of surge: the lines' drag adds damping to the slow surge (the
+    # reference right-hand side, about 15 s); measured the largest |x| over 200-300 s
+    # 8.294 m without, 7.886 m with (x 0.951)
+    from moorsim import api
+    from moorsim.analysis.simulate import simulate
+
+    system = api.load("iea15-semi-decay", ["simulation.t_end_s=300"]).system
+    start = api.parse_initial("from_equilibrium=1,dx_m=8")
+    plain = simulate(system, initial=start)
+    dragged = simulate(system.with_line_drag(), initial=start)
+    late = plain.time.values >= 200.0
+    a_plain = np.abs(plain.x.values[late]).max()
+    a_drag = np.abs(dragged.x.values[late]).max()
+    assert a_drag / a_plain == pytest.approx(0.951, abs=0.02)

@@ -10,15 +10,28 @@ gives neither, nor its drift), put 312 kN on it: wind 205 kN (OCIMF loaded VLCC,
 A_F 1100 m^2), current 13 kN (Leite et al. 1998, following current), mean wave drift
 94 kN (far field, moorsim's parametric hull). The numbers below are therefore
 REGRESSION SNAPSHOTS of moorsim's own answer (to 1e-3), with the paper's beside them;
-closing the gap needs the paper's load coefficients, which it does not give."""
+closing the gap needs the paper's load coefficients, which it does not give.
+
+The dynamic run (1800 s after a 60 s ramp, the paper's section 3) is **predicted** in
+kind: moorsim's stability analysis finds the case A equilibrium unstable, a slow
+fishtailing spiral in yaw (eigenvalue 0.00279 +- 0.00602i 1/s, period 1043 s), and the
+time domain, started 2 deg off it, fishtails: sway the largest motion (sigma 71.9 m
+against surge 30.6 m), yaw sigma 16 deg, the peak fairlead tension 5111 kN (the paper's
+peak near the buoy joint 3500 kN: +46 %, with a mean load a quarter of the paper's, see
+above). Started exactly on it, the collinear wind, waves and current never seed the
+sway (sigma 0.03 m over 1800 s, peak tension 1261 kN)."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import pytest
 
 from moorsim import api
 from moorsim.analysis.equilibria import find_equilibria
+from moorsim.analysis.simulate import simulate
+from moorsim.analysis.stability import stability
 from moorsim.lines.statics6 import fairlead_tensions6
 
 #: load case: overrides, moorsim (X [m], T [kN]), the paper's Table 3 (X [m], T [kN])
@@ -51,3 +64,21 @@ def test_the_mean_loads_behind_case_a():
     assert drift == pytest.approx(94.2, rel=1e-2)
     assert wind_current == pytest.approx(218.0, rel=1e-2)  # wind 204.8 + current 13.1
     assert np.isfinite(drift + wind_current)
+
+
+@pytest.mark.slow
+def test_the_unstable_spm_fishtails_in_waves():
+    # about 90 s here: 9 300 RK4 steps with the compiled multi-segment line solve
+    system = api.load("wang2007-spm-waves").system
+    stab = stability(system)
+    assert not bool(stab.stable[0]) and stab.unstable_behaviour.values[0] == "fishtailing"
+    ds = simulate(system, initial=api.parse_initial("from_equilibrium=1,dpsi_deg=2"),
+                  stab=stab)
+    st = ds.statistics
+    sigma = {c: float(st.sel(channel=c, statistic="std")) for c in ("x", "y", "psi")}
+    assert sigma["y"] > 1.5 * sigma["x"]  # sway the largest motion: measured 71.9, 30.6 m
+    assert math.degrees(sigma["psi"]) > 8.0  # measured 16 deg
+    peak = float(st.sel(channel="tension_SPM line", statistic="max")) / 1e3
+    # REGRESSION SNAPSHOT of the peak (5111 kN; paper 3500 kN), 15 %: a long run of an
+    # unstable spiral, whose peak moves with round-off
+    assert peak == pytest.approx(5111.0, rel=0.15)

@@ -117,3 +117,50 @@ def turret_drag(ms, loads, q, velocity, turret_x: float) -> tuple[float, float, 
         moment += arm[0] * f[1] - arm[1] * f[0]
     bx, by = c * force[0] + s * force[1], -s * force[0] + c * force[1]
     return bx, by, turret_x * by, moment
+
+
+def line_drag6(ms, q, nu, share: float = 1.0) -> np.ndarray:
+    """Drag of every line on a vessel in 6 DOF: earth force [N] (3) and moment [N m] (3)
+    about the reference point, with each line's fairlead moving at its own velocity.
+
+    ``q`` (6): earth position and attitude of the reference point [m, rad]; ``nu`` (6):
+    body-axis velocities relative to the water (u, v, w [m/s], p, q, r [rad/s]; the
+    small-angle kinematics of :class:`moorsim.system.vessel.VesselSystem`, turned to
+    earth by the heading). Line shapes follow the solved catenaries (multi-segment lines
+    as straight chords, as :func:`system_drag`).
+    """
+    from ..physics.catenary import catenary
+    from ..physics.catenary_shape import shape
+    from .statics6 import rotation
+
+    a = ms.arrays()
+    q, nu = np.asarray(q, float), np.asarray(nu, float)
+    arm = a["fair"] @ rotation(*q[3:]).T
+    pos = q[:3] + arm
+    c, s = np.cos(q[5]), np.sin(q[5])
+    rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    vel = rz @ nu[:3] + np.cross(rz @ nu[3:], arm)  # (lines, 3) through the water
+    d = pos[:, :2] - a["anchor"][:, :2]
+    xf = np.hypot(d[:, 0], d[:, 1])
+    zf = pos[:, 2] - a["anchor"][:, 2]
+    one = np.flatnonzero(~a["multi"])
+    cat = catenary(xf[one], zf[one], a["L"][one], a["ea"][one], a["w"][one], a["cb"][one],
+                   names=a["names"][one])
+    out = np.zeros(6)
+    for i, line in enumerate(ms.lines):
+        e = d[i] / xf[i] if xf[i] > 0 else np.array([1.0, 0.0])
+        if line.segments is None:
+            j = int(np.searchsorted(one, i))
+            sh, zh = shape(int(cat.profile[j]), cat.HF[j], cat.VF[j], cat.HA[j], cat.VA[j],
+                           cat.LBot[j], a["L"][i], a["ea"][i], a["w"][i], a["cb"][i],
+                           xf[i], zf[i])
+            bottom = float(cat.LBot[j])
+        else:
+            sh, zh, bottom = np.linspace(0.0, xf[i], 30), np.linspace(0.0, zf[i], 30), 0.0
+        anchor = a["anchor"][i]
+        pts = np.column_stack([anchor[0] + sh * e[0], anchor[1] + sh * e[1], anchor[2] + zh])
+        lt = line.line_type
+        f = line_drag(pts, bottom, vel[i], lt.d_vol, lt.cd_normal, lt.cd_axial, ms.rho, share)
+        out[:3] += f
+        out[3:] += np.cross(arm[i], f)
+    return out

@@ -5,7 +5,8 @@ Unknowns are the connector positions (horizontal distance from the anchor along 
 height); each segment is an exact elastic catenary (:func:`moorsim.catenary`) between its
 end points, with the seabed below its lower end (friction at the seabed). The net weight
 of a connector is ``(m - rho V) g`` (negative for a buoy). Newton with a finite-difference
-Jacobian and a line search; a connector that would sink below the seabed rests on it.
+Jacobian and a line search, compiled (:mod:`moorsim.lines.multiseg_kernel`); a connector
+that would sink below the seabed rests on it.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import numpy as np
 
 from ..errors import CaseError, ConvergenceError
 from ..physics.catenary import catenary
+from . import multiseg_kernel as kernel
 
 
 @dataclass(frozen=True)
@@ -40,16 +42,31 @@ class MultiSegmentResult:
 
 
 def _segment_forces(types, lengths, pts, depth, friction, rho, g):
-    """End forces of every segment between consecutive points (s, z)."""
-    out = []
-    for k, (lt, L) in enumerate(zip(types, lengths, strict=True)):
-        (sa, za), (sb, zb) = pts[k], pts[k + 1]
-        h = za + depth
-        cb = friction if h <= 1e-9 else -h
-        dx = sb - sa
-        res = catenary(abs(dx), zb - za, L, lt.ea, lt.weight_in_water(rho, g), cb)
-        out.append((res, 1.0 if dx >= 0 else -1.0))
-    return out
+    """End forces of every segment between consecutive points (s, z): one vectorised
+    :func:`catenary` call for all segments, as (result of segment k, sign of its span)."""
+    pts = np.asarray(pts, float)
+    dx = np.diff(pts[:, 0])
+    h = pts[:-1, 1] + depth
+    cb = np.where(h <= 1e-9, friction, -h)
+    ea = np.array([lt.ea for lt in types], float)
+    w = np.array([lt.weight_in_water(rho, g) for lt in types], float)
+    res = catenary(np.abs(dx), np.diff(pts[:, 1]), np.asarray(lengths, float), ea, w, cb)
+    sign = np.where(dx >= 0, 1.0, -1.0)
+    return [(_Segment(res, k), float(sign[k])) for k in range(dx.size)]
+
+
+class _Segment:
+    """One segment's view of a vectorised :class:`CatenaryResult` (HF, VF, HA, VA, LBot
+    [N, m], profile code); ``result`` the full result, ``index`` the segment."""
+
+    __slots__ = ("HF", "HA", "LBot", "VA", "VF", "index", "profile", "result")
+
+    def __init__(self, result, k: int):
+        self.result, self.index = result, k
+        self.HF, self.VF = float(result.HF[k]), float(result.VF[k])
+        self.HA, self.VA = float(result.HA[k]), float(result.VA[k])
+        self.LBot = float(result.LBot[k])
+        self.profile = int(result.profile[k])
 
 
 class _Problem:
@@ -88,79 +105,47 @@ def _initial(p: _Problem, n_nodes: int) -> np.ndarray:
     return u.ravel()
 
 
-def _newton(p: _Problem, u, grounded, tol=1e-12, max_iter=80):
-    r, _ = p.residual(u, grounded)
-    for _ in range(max_iter):
-        if np.max(np.abs(r)) <= tol:
-            return u, True
-        n = u.size
-        jac = np.empty((n, n))
-        h = 1e-7 * max(p.ends[1][0], 1.0)
-        for k in range(n):
-            du = np.zeros(n)
-            du[k] = h
-            if k % 2 == 1 and u[k] - h < -p.depth:  # at the seabed: difference upwards
-                jac[:, k] = (p.residual(u + du, grounded)[0] - r) / h
-            else:
-                jac[:, k] = (p.residual(u + du, grounded)[0]
-                             - p.residual(u - du, grounded)[0]) / (2 * h)
-        for j in np.flatnonzero(grounded):  # a grounded node keeps z at the seabed
-            jac[2 * j + 1, :] = 0.0
-            jac[2 * j + 1, 2 * j + 1] = 1.0
-        step = np.linalg.lstsq(jac, -r, rcond=1e-14)[0]
-        lam, norm = 1.0, np.max(np.abs(r))
-        while lam > 1e-6:
-            trial = u + lam * step
-            trial_z = trial.reshape(-1, 2)[:, 1]
-            trial.reshape(-1, 2)[:, 1] = np.maximum(trial_z, -p.depth)
-            try:
-                rt, _ = p.residual(trial, grounded)
-            except CaseError:  # a trial point outside the physical domain
-                lam *= 0.5
-                continue
-            if np.max(np.abs(rt)) < norm:
-                u, r = trial, rt
-                break
-            lam *= 0.5
-        else:
-            return u, np.max(np.abs(r)) <= 1e3 * tol
-    return u, np.max(np.abs(r)) <= 1e3 * tol
-
-
 def solve_multisegment(segments, connectors, xf: float, z_anchor: float, z_fair: float,
                        depth: float, friction: float = 0.0, rho: float = 1025.0,
                        g: float = 9.80665, guess=None, name: str = "line"
                        ) -> MultiSegmentResult:
     """Solve a line of ``segments`` joined by ``connectors`` from an anchor at height
-    ``z_anchor`` to a fairlead ``xf`` away horizontally at height ``z_fair`` [m]."""
+    ``z_anchor`` to a fairlead ``xf`` away horizontally at height ``z_fair`` [m]
+    (compiled: :func:`moorsim.lines.multiseg_kernel.solve`); ``guess``: connector
+    positions (n, 2) of a nearby solution to start from (cold again if that fails)."""
     if len(connectors) != len(segments) - 1:
         raise CaseError(f"line {name!r}: {len(segments)} segments need "
                         f"{len(segments) - 1} connectors, got {len(connectors)}")
     p = _Problem(segments, connectors, depth, friction, rho, g, xf, z_anchor, z_fair)
-    n_nodes = len(connectors)
-    u = _initial(p, n_nodes) if guess is None else np.asarray(guess, float).ravel()
-    grounded = np.zeros(n_nodes, bool)
-    for _ in range(2 * n_nodes + 2):  # active set of connectors resting on the seabed
-        u, ok = _newton(p, u, grounded)
-        z = u.reshape(-1, 2)[:, 1]
-        _, segs = p.residual(u, np.zeros(n_nodes, bool))
-        reaction = np.array([float(segs[j][0].VF) - float(segs[j + 1][0].VA) + p.weights[j]
-                             for j in range(n_nodes)])
-        on_seabed = z <= -depth + 1e-9
-        new = (on_seabed & (reaction > 0.0)) | (on_seabed & ~ok)
-        if ok and np.array_equal(new, grounded):
-            break
-        if not ok and np.array_equal(new, grounded):
-            raise ConvergenceError(f"line {name!r}: the multi-segment solve did not converge "
-                                   "(Newton with line search from the straight chord, "
-                                   "connectors on the seabed held there)")
-        grounded = new
+    starts = [] if guess is None else [np.asarray(guess, float).ravel().copy()]
+    for u in (*starts, _initial(p, len(connectors))):
+        grounded = np.zeros(p.weights.size, bool)
+        seg = np.empty((len(segments), 5))
+        if _kernel_solve(p, u, grounded, seg) == 0:
+            return _result(p, u, grounded)
+    raise ConvergenceError(f"line {name!r}: the multi-segment solve did not converge "
+                           "(Newton with line search from the straight chord, "
+                           "connectors on the seabed held there)")
+
+
+def _kernel_solve(p: _Problem, u: np.ndarray, grounded: np.ndarray, seg: np.ndarray) -> int:
+    """:func:`moorsim.lines.multiseg_kernel.solve` on the problem's arrays."""
+    (sa, za), (sb, zb) = p.ends
+    return kernel.solve(u, np.array([sa, za, sb, zb], float),
+                        np.asarray(p.lengths, float),
+                        np.array([t.ea for t in p.types], float),
+                        np.array([t.weight_in_water(p.rho, p.g) for t in p.types], float),
+                        p.weights, float(p.depth), float(p.friction), float(p.scale),
+                        grounded, seg)
+
+
+def _result(p: _Problem, u: np.ndarray, grounded: np.ndarray) -> MultiSegmentResult:
+    """The solved line: the segments' catenaries at the connector positions ``u``."""
     _, segs = p.residual(u, grounded)
     first, last = segs[0][0], segs[-1][0]
-    res = MultiSegmentResult(float(last.HF), float(last.VF), float(first.HA),
-                             float(first.VA), u.reshape(-1, 2).copy(), [s for s, _ in segs],
-                             np.zeros((2, 2)), grounded)
-    return res
+    return MultiSegmentResult(float(last.HF), float(last.VF), float(first.HA),
+                              float(first.VA), u.reshape(-1, 2).copy(),
+                              [s for s, _ in segs], np.zeros((2, 2)), grounded)
 
 
 def multisegment_stiffness(segments, connectors, xf, z_anchor, z_fair, depth, friction=0.0,

@@ -42,10 +42,12 @@ class Statics6Result:
     iterations: int
 
 
-def mooring_load6(ms: MooringSystem, q) -> np.ndarray:
+def mooring_load6(ms: MooringSystem, q, warm: dict | None = None) -> np.ndarray:
     """Force [N] (3) and moment [N m] (3) of all lines on the vessel about its reference
     point, earth axes, at state ``q`` (m, rad). Multi-segment lines are solved by
-    :func:`moorsim.lines.multiseg.solve_multisegment`, the others by :func:`catenary`."""
+    :func:`moorsim.lines.multiseg.solve_multisegment`, the others by :func:`catenary`;
+    ``warm`` (line index -> connector positions), kept by the caller along a run, starts
+    each multi-segment solve from the last one (and is updated)."""
     a = ms.arrays()
     q = np.asarray(q, float)
     rot = rotation(*q[3:])
@@ -57,7 +59,7 @@ def mooring_load6(ms: MooringSystem, q) -> np.ndarray:
     d = pos[:, :2] - a["anchor"][:, :2]
     xf = np.hypot(d[:, 0], d[:, 1])
     u = d / np.maximum(xf, 1e-300)[:, None]
-    hf, vf = _fairlead_forces(ms, xf, pos[:, 2])
+    hf, vf = _fairlead_forces(ms, xf, pos[:, 2], warm)
     f = np.column_stack([-hf * u[:, 0], -hf * u[:, 1], -vf])
     return np.concatenate([f.sum(axis=0), np.cross(arm, f).sum(axis=0)])
 
@@ -99,19 +101,21 @@ def _tensions_reference(ms: MooringSystem, q: np.ndarray) -> np.ndarray:
                        .ravel(), lt["L"], lt["ea"], lt["w"], lt["cb"], names=lt["names"])
         hf[:, single] = cat.HF.reshape(n, -1)
         vf[:, single] = cat.VF.reshape(n, -1)
+    warm: dict = {}  # along the record: each solve from the previous state's
     for k in range(n):
         for i in np.flatnonzero(a["multi"]):
-            h, v = _fairlead_forces(ms, xf[k], pos[k, :, 2])
+            h, v = _fairlead_forces(ms, xf[k], pos[k, :, 2], warm)
             hf[k, i], vf[k, i] = h[i], v[i]
     return np.hypot(hf, vf).T
 
 
-def _fairlead_forces(ms: MooringSystem, xf: np.ndarray,
-                     z_fair: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _fairlead_forces(ms: MooringSystem, xf: np.ndarray, z_fair: np.ndarray,
+                     warm: dict | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Horizontal (along anchor -> fairlead) and vertical (up) fairlead tensions HF, VF [N]
     of every line, at horizontal anchor-fairlead distances ``xf`` [m] and fairlead heights
     ``z_fair`` [m] (earth). Single-segment lines: one vectorised :func:`catenary` call;
-    multi-segment lines: :func:`solve_multisegment`, as in :mod:`moorsim.lines.system`."""
+    multi-segment lines: :func:`solve_multisegment`, as in :mod:`moorsim.lines.system`,
+    warm-started from ``warm`` (see :func:`mooring_load6`)."""
     a = ms.arrays()
     hf, vf = np.empty(xf.size), np.empty(xf.size)
     single = ~a["multi"]
@@ -124,7 +128,10 @@ def _fairlead_forces(ms: MooringSystem, xf: np.ndarray,
         line = ms.lines[i]
         sol = solve_multisegment(line.segments, line.connectors, float(xf[i]),
                                  line.anchor[2], float(z_fair[i]), ms.depth, line.friction,
-                                 ms.rho, ms.g, name=line.name)
+                                 ms.rho, ms.g, name=line.name,
+                                 guess=None if warm is None else warm.get(i))
+        if warm is not None:
+            warm[i] = sol.nodes
         hf[i], vf[i] = sol.HF, sol.VF
     return hf, vf
 

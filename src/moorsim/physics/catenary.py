@@ -68,6 +68,13 @@ def validate(xf, zf, length, ea, w, cb, names=None) -> None:
            "anchor on the seabed, >= cb when cb < 0)", names)
 
 
+def _valid(xf, zf, length, ea, w, cb) -> bool:
+    """Every input finite and in range (what :func:`validate` checks), in one pass."""
+    finite = np.isfinite(xf + zf + length + ea + w + cb).all()
+    return bool(finite and (length > 0).all() and (ea > 0).all() and (xf >= 0).all()
+                and (zf >= np.minimum(cb, 0.0)).all())
+
+
 def catenary(xf, zf, length, ea, w, cb=0.0, names=None) -> CatenaryResult:
     """Solve elastic catenaries for broadcast arrays of inputs; see the module docstring.
 
@@ -78,8 +85,9 @@ def catenary(xf, zf, length, ea, w, cb=0.0, names=None) -> CatenaryResult:
                                    (xf, zf, length, ea, w, cb)))
     shape = arrays[0].shape
     flat = [np.ascontiguousarray(a).ravel() for a in arrays]
-    validate(*flat, names=None if names is None else np.ravel(np.broadcast_to(
-        np.asarray(names), shape)))
+    if not _valid(*flat):  # the full check only to name what is wrong
+        validate(*flat, names=None if names is None else np.ravel(np.broadcast_to(
+            np.asarray(names), shape)))
     n = flat[0].size
     res = np.empty((n, 5))
     k = np.empty((n, 2, 2))

@@ -38,6 +38,7 @@ from ..hydro.transfer import (
     qtf_table,
     radiation_state_space,
 )
+from ..lines.drag import line_drag6
 from ..lines.loads6_kernel import loads6
 from ..lines.statics6 import fairlead_tensions6, mooring_load6
 from ..model.floating import VesselCase
@@ -95,6 +96,9 @@ class VesselSystem(BaseSystem):
         self._mbl_all = (np.zeros(0) if case.mooring is None else
                          case.mooring.arrays()["mbl"].copy())  # [N], in _lines_all order
         self._broken: tuple[str, ...] = ()  # lines broken in a simulation (failures)
+        # multi-segment lines: the last solve's connector positions, to start the next
+        self._warm_lines: dict[int, np.ndarray] = {}
+        self._line_drag = False  # quasi-static line drag (:meth:`with_line_drag`)
         self._waves(case)
 
     def _waves(self, case: VesselCase) -> None:
@@ -205,7 +209,7 @@ class VesselSystem(BaseSystem):
             if loads6(np.asarray(pos, float), a["fair"], a["anchor"], a["L"], a["ea"],
                       a["w"], a["cb"], out) >= 0:
                 return out
-        return mooring_load6(ms, pos)
+        return mooring_load6(ms, pos, self._warm_lines)
 
     def drift_force(self, t: float, x: float, y: float, psi: float) -> np.ndarray:
         """Wave drift (6,) [N, N m] in body axes: the mean drift of every component,
@@ -233,17 +237,13 @@ class VesselSystem(BaseSystem):
         """Mooring lines (6-DOF fairlead loads, earth axes, turned into body axes by the
         heading), the linear mooring spring and the steady load as body-axis loads (6,)."""
         psi = pos[5]
-        c, s = np.cos(psi), np.sin(psi)
         f = -self.case.mooring_stiffness @ pos
         f[0] += pv["steady_fx"]
         f[1] += pv["steady_fy"]
         f[5] += pv["steady_mz"]
         if self.case.mooring is not None:
             f += self._lines6(pos) + self._trim
-        out = f.copy()
-        out[0], out[1] = c * f[0] + s * f[1], -s * f[0] + c * f[1]
-        out[3], out[4] = c * f[3] + s * f[4], -s * f[3] + c * f[4]
-        return out
+        return _to_body(f, psi)
 
     def _shore_earth(self, y: np.ndarray, speed: float, direction: float):
         """Jetty lines and fenders at state ``y`` (12 positions and velocities) in a
@@ -261,11 +261,7 @@ class VesselSystem(BaseSystem):
         """The jetty lines' and fenders' load (6,) in body axes (turned by the heading
         as the catenaries' are in :meth:`_horizontal`)."""
         f = self._shore_earth(y, pv["current_speed"], pv["current_direction"])[0]
-        c, s = np.cos(y[5]), np.sin(y[5])
-        out = f.copy()
-        out[0], out[1] = c * f[0] + s * f[1], -s * f[0] + c * f[1]
-        out[3], out[4] = c * f[3] + s * f[4], -s * f[3] + c * f[4]
-        return out
+        return _to_body(f, y[5])
 
     def _current_wind(self, t: float, nu: np.ndarray, psi: float, pv) -> np.ndarray:
         """Current (on the relative velocity) and wind (mean, plus the gusts in a run in
@@ -293,6 +289,8 @@ class VesselSystem(BaseSystem):
         f += self._horizontal(pos, pv) + self._current_wind(t, nu, pos[5], pv)
         if self._shore_geo is not None:
             f += self._shore(y, pv)
+        if self._line_drag:
+            f += _to_body(line_drag6(self.case.mooring, pos, nu), pos[5])
         if pv["wave_scale"] != 0.0:
             f += pv["wave_scale"] * self.wave_force(t, pos[0], pos[1], pos[5])
         if self._wdd is not None:  # on the velocity relative to the water, also at rest
@@ -421,6 +419,8 @@ class VesselSystem(BaseSystem):
 
     def _compiled_covers(self) -> bool:
         case = self.case
+        if self._line_drag:
+            return False
         ms = case.mooring
         lines_ok = ms is None or (ms.turret is None and not ms.arrays()["multi"].any())
         wind_off = case.wind_model is None or (case.wind_speed_mps == 0.0
@@ -600,6 +600,16 @@ class VesselSystem(BaseSystem):
         """Minimum breaking load [N] of line ``name``."""
         return float(self._mbl_all[self._lines_all.index(name)])
 
+    def with_line_drag(self) -> VesselSystem:
+        """The same system with quasi-static drag of its catenary lines
+        (:func:`moorsim.lines.drag.line_drag6`, each fairlead at its own velocity through
+        the water; the reference right-hand side, not the compiled sweep)."""
+        if self.case.mooring is None or not self.case.mooring.lines:
+            raise CaseError("--drag: the case has no catenary lines (mooring.lines)")
+        new = copy.copy(self)
+        new._line_drag = True
+        return new
+
     def without_line(self, name: str) -> VesselSystem:
         """This system after line ``name`` broke: its mooring without the line (the
         compiled sweep too), the ballast trim of the intact mooring kept, outputs still
@@ -607,6 +617,7 @@ class VesselSystem(BaseSystem):
         new = copy.copy(self)
         new.case = dataclasses.replace(self.case, mooring=self.case.mooring.without([name]))
         new._broken = (*self._broken, name)
+        new._warm_lines = {}  # the line indices have changed
         return new
 
     def time_outputs(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
@@ -622,3 +633,13 @@ class VesselSystem(BaseSystem):
             out["wave_elevation_point"] = Output(w.elevation(t, *self.case.wave_point_m), "m",
                                                  "wave elevation at the case's wave point")
         return out
+
+
+def _to_body(f: np.ndarray, psi: float) -> np.ndarray:
+    """An earth-axis load (6,) [N, N m] turned into body axes by the heading ``psi``
+    [rad] (horizontal force and the roll/pitch moments; heave and yaw unchanged)."""
+    c, s = np.cos(psi), np.sin(psi)
+    out = np.array(f, float)
+    out[0], out[1] = c * f[0] + s * f[1], -s * f[0] + c * f[1]
+    out[3], out[4] = c * f[3] + s * f[4], -s * f[3] + c * f[4]
+    return out
