@@ -44,3 +44,17 @@ legs:
     mbl_N: 5.159e6
   pretension:
     percent_mbl: 1.0
+# A sea state for the slow motions: the mean wave drift (and, with drift_damping, the
+# wave drift damping) of the hull's drift table (hydro case garzarios1997-tanker, solved
+# and bundled) join the current and line loads. Hs 0: calm water, the paper's case
+# exactly; set waves.hs_m (and direction_deg, towards; the current flows towards 180 deg)
+# to put the FPSO in a sea (moorsim stability/equilibria/chart vary them as parameters).
+hydro:
+  database: data/garzarios1997-tanker.nc
+waves:
+  spectrum: jonswap
+  hs_m: 0.0
+  tp_s: 10.0
+  gamma: 3.3
+  direction_deg: 180.0
+  drift_damping: false

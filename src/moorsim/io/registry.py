@@ -76,18 +76,18 @@ def _build_moored(to_model):
     def build(spec, source: str):
         from ..system.moored import MooredSystem
 
-        case = to_model(spec)
+        case = to_model(spec, source)
         return case, MooredSystem(case)
     return build
 
 
-def _to_turret(spec):
+def _to_turret(spec, source: str):
     from .turret_case import to_turret
 
-    return to_turret(spec)
+    return to_turret(spec, source)
 
 
-def _to_mooring(spec):
+def _to_mooring(spec, source: str):
     from .mooring_case import to_mooring
 
     return to_mooring(spec)
@@ -119,7 +119,9 @@ KINDS: dict[str, Kind] = {
     "turret": Kind("turret", _turret_schema, _build_moored(_to_turret),
                    {**_CURRENT, "turret.x_L": ("turret_x", "L"), "turret.x_m": ("turret_x", 1.0),
                     "wind.speed_mps": ("wind_speed", 1.0),
-                    "wind.direction_deg": ("wind_direction", DEG)},
+                    "wind.direction_deg": ("wind_direction", DEG),
+                    "waves.hs_m": ("wave_hs", 1.0),
+                    "waves.direction_deg": ("wave_direction", DEG)},
                    "a turret-moored vessel in current (catenary legs)"),
     "mooring": Kind("mooring", _mooring_schema, _build_moored(_to_mooring), {},
                     "a vessel on catenary lines (spread or turret) under steady loads"),
@@ -177,6 +179,8 @@ class CaseRebuilder:
         name, factor = entry
         if name.startswith("wind") and self.raw.get("wind") is None:
             return None  # no wind model in the case: the field needs a rebuild
+        if name.startswith("wave_") and self.raw.get("waves") is None:
+            return None  # no sea state in the case: the field needs a rebuild
         if factor == "L":
             factor = self._hull_length()
         return name, float(factor)

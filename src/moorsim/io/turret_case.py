@@ -101,8 +101,11 @@ def _wind(spec: TurretCaseSpec):
     return wind_model(spec.wind, spec.hull.length_m)
 
 
-def to_turret(spec: TurretCaseSpec) -> MooredCase:
-    """The SI turret case of a validated spec (anchors placed for the pretension)."""
+def to_turret(spec: TurretCaseSpec, source: str = "") -> MooredCase:
+    """The SI turret case of a validated spec (anchors placed for the pretension; the
+    sea state's mean drift from the database named relative to ``source``)."""
+    from .turret_waves import slow_drift_of
+
     legs, t = spec.legs, spec.turret
     line = _line_type("leg", legs.line_type)
     model = _current_model(spec)
@@ -123,4 +126,5 @@ def to_turret(spec: TurretCaseSpec) -> MooredCase:
                       math.radians(spec.current.direction_deg), _wind(spec),
                       0.0 if wind is None else wind.speed_mps,
                       math.radians(180.0 if wind is None else wind.direction_deg),
-                      line_drag=legs.drag, description=spec.description, spec=spec)
+                      line_drag=legs.drag, description=spec.description, spec=spec,
+                      wave_drift=slow_drift_of(spec, source))

@@ -1,6 +1,8 @@
 """Case-file schema of a turret-moored vessel in current (``kind: turret``): hull, a
 large-drift current model, optional wind, the turret on its bearing and n catenary legs
-set by their horizontal pretension (Garza-Rios & Bernitsas 1997)."""
+set by their horizontal pretension (Garza-Rios & Bernitsas 1997); optionally a sea state
+whose mean wave drift (and wave drift damping) from the hull's drift table join the
+slow-motion loads."""
 
 from __future__ import annotations
 
@@ -169,6 +171,36 @@ class LegsSpec(Strict):
         return self
 
 
+class TurretHydroSpec(Strict):
+    """The hull's frequency-domain database: its mean drift coefficients give the slow
+    motions' mean wave drift."""
+
+    database: str = Field(description="a moorsim or Capytaine NetCDF with drift_force "
+                                      "(path, relative to the case file)")
+
+
+class TurretWavesSpec(Strict):
+    """A long-crested sea state for the slow-motion model: its mean wave drift
+    ``F(psi) = 2 int S(omega) D(omega, beta - psi) domega`` on the hull (and optional wave
+    drift damping). Hs 0 is calm water (no drift)."""
+
+    spectrum: Literal["jonswap", "pierson-moskowitz"] = Field(
+        "jonswap", description="wave spectrum")
+    hs_m: Annotated[float, Field(ge=0, le=30.0)] = Field(
+        description="significant wave height [m] (0: calm water)")
+    tp_s: Annotated[float, Field(ge=2.0, le=30.0)] = Field(description="peak period [s]")
+    gamma: Annotated[float, Field(ge=1, le=10)] = Field(
+        3.3, description="JONSWAP peak enhancement [-] (fixed, so the drift scales as Hs^2)")
+    direction_deg: float = Field(180.0, ge=-360.0, le=360.0,
+                                 description="direction the waves travel towards [deg], "
+                                             "counter-clockwise from earth x")
+    drift_damping: bool = Field(
+        False, description="wave drift damping (Aranha 1994, deep water) on the "
+                           "velocities relative to the water")
+    quadrature_points: Annotated[int, Field(ge=20, le=20000)] = Field(
+        400, description="frequencies of the drift integral over the table's range [-]")
+
+
 class TurretCaseSpec(Strict):
     """A turret-moored vessel in current and wind."""
 
@@ -185,9 +217,16 @@ class TurretCaseSpec(Strict):
     wind: TurretWindSpec | None = Field(None, description="steady wind (optional)")
     turret: TurretSpec = Field(description="the turret")
     legs: LegsSpec = Field(description="the mooring legs")
+    hydro: TurretHydroSpec | None = Field(
+        None, description="the hull's hydrodynamic database (for waves)")
+    waves: TurretWavesSpec | None = Field(
+        None, description="sea state: mean wave drift among the slow-motion loads")
 
     @model_validator(mode="after")
     def _geometry(self) -> TurretCaseSpec:
+        if self.waves is not None and self.hydro is None:
+            raise ValueError("waves needs hydro.database (the hull's mean drift "
+                             "coefficients)")
         if self.depth_m <= self.hull.draft_m:
             raise ValueError(f"depth_m {self.depth_m:g} must exceed the hull draft "
                              f"{self.hull.draft_m:g} m")

@@ -10,6 +10,7 @@ import numpy as np
 from .case import InitialCondition, SimulationSettings
 from .hull import HullInertia
 from .lines import MooringSystem
+from .wave_drift import SlowDrift
 
 
 @dataclass(frozen=True)
@@ -22,7 +23,8 @@ class MooredCase:
     or :class:`moorsim.physics.hull_damping.LinearDamping`). ``wind_model`` has
     ``loads(speed, direction, heading)``. ``steady_load`` is (Fx, Fy) [N] in earth axes
     and Mz [N m] about the CG. ``hull`` is None for a case that only has statics;
-    ``hydrostatics`` the 6x6 linear restoring matrix [N/m, N m/rad] for 6-DOF statics.
+    ``hydrostatics`` the 6x6 linear restoring matrix [N/m, N m/rad] for 6-DOF statics;
+    ``wave_drift`` the mean wave drift of a sea state (per unit Hs^2) or None.
     """
 
     name: str
@@ -40,6 +42,7 @@ class MooredCase:
     simulation: SimulationSettings = field(default_factory=lambda: SimulationSettings(
         initial=InitialCondition(from_equilibrium=1)))
     hydrostatics: np.ndarray | None = field(default=None, compare=False)
+    wave_drift: SlowDrift | None = None
     spec: object | None = field(default=None, compare=False, repr=False)
 
     @property

@@ -19,7 +19,11 @@ Coriolis (Munk) terms belong to the hull load model.
 
 Parameters: current_speed [m/s], current_direction [rad, towards], turret_x [m ahead of
 the CG] (turret moorings), wind_speed [m/s], wind_direction [rad, towards], steady_fx,
-steady_fy [N, earth] and steady_mz [N m] (the case's summed steady load).
+steady_fy [N, earth] and steady_mz [N m] (the case's summed steady load); with a sea
+state (``case.wave_drift``) wave_hs [m] and wave_direction [rad, towards]: its mean wave
+drift ``Hs^2 F(beta - psi)`` and wave drift damping ``-Hs^2 B(beta - psi) (u, v)``
+(:mod:`moorsim.physics.slow_drift`) join the hull loads (Hs 0: none, the calm-water
+system exactly).
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ from ..errors import CaseError
 from ..lines.system import line_loads, line_totals
 from ..model.moored import MooredCase
 from ..numerics.jacobian import central_jacobian
+from ..physics.slow_drift import fourier_eval
 from .base import BaseSystem, Guess, Output
 
 
@@ -53,6 +58,9 @@ class MooredSystem(BaseSystem):
             values.append(ms.turret.position[0])
         names += ["wind_speed", "wind_direction", "steady_fx", "steady_fy", "steady_mz"]
         values += [case.wind_speed_mps, case.wind_direction_rad, *case.steady_load]
+        if case.wave_drift is not None:
+            names += ["wave_hs", "wave_direction"]
+            values += [case.wave_drift.hs_m, case.wave_drift.direction_rad]
         self.param_names, self.p0 = tuple(names), np.array(values, float)
         self.length_m = case.length_m
         self._fast = {}
@@ -113,6 +121,9 @@ class MooredSystem(BaseSystem):
             wx, wy, wn = self.case.wind_model.loads(pv["wind_speed"], pv["wind_direction"],
                                                     psi)
             fx, fy, mz = fx + wx, fy + wy, mz + wn
+        if self.case.wave_drift is not None and pv["wave_hs"] != 0.0:
+            dx, dy, dn = self._wave_drift(psi, u, v, pv)
+            fx, fy, mz = fx + dx, fy + dy, mz + dn
         moment = mz + lines[2] + extra[2] + pv["steady_mz"]
         rates = [r]
         if self._free:
@@ -128,6 +139,18 @@ class MooredSystem(BaseSystem):
         if self._free:
             out.append((lines[3] + extra[3] - tau) / turret.inertia_kgm2)
         return np.stack(np.broadcast_arrays(*out))
+
+    def _wave_drift(self, psi, u, v, pv):
+        """Mean wave drift (body X, Y [N], N [N m]) at heading ``psi`` and the wave drift
+        damping on the velocities ``u, v`` relative to the water [m/s]; complex-step safe."""
+        wd = self.case.wave_drift
+        rel = pv["wave_direction"] - psi
+        hs2 = pv["wave_hs"] ** 2
+        f = hs2 * fourier_eval(wd.force, rel)
+        if wd.damping is not None:
+            b = hs2 * fourier_eval(wd.damping, rel)
+            f = f - b[:, 0] * u - b[:, 1] * v
+        return f[0], f[1], f[2]
 
     def _drag(self, loads, y, pv) -> np.ndarray:
         """Line drag: body force and moment on the hull [N, N m] and (free turret) the
