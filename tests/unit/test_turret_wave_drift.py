@@ -42,8 +42,10 @@ def _direct(table, hs, tp, b):
     j = int(np.argmin(np.abs((table.heading - b + np.pi) % (2 * np.pi) - np.pi)))
     out = []
     for d in (0, 1, 5):
-        f = (lambda w, d=d: 2.0 * jonswap(w, hs, tp, 3.3)
-             * np.interp(w, table.omega, table.values[:, j, d]))
+        def f(w, d=d):
+            return 2.0 * jonswap(w, hs, tp, 3.3) * np.interp(w, table.omega,
+                                                           table.values[:, j, d])
+
         out.append(quad(f, table.omega[0], table.omega[-1], points=table.omega[1:-1],
                         limit=400, epsabs=0.0, epsrel=1e-10)[0])
     return np.array(out)

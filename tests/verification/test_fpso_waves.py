@@ -6,8 +6,8 @@ seas with the 2 kn current) against the slow-motion (3-DOF) analysis of the turr
 
 What the runs show (measured here, all from a 5 deg yaw offset at the equilibrium):
 
-* P_H 5 % ABS (Table 1's 5 % row): region I by the slow-motion model (least damped pair
-  -1.3e-4 +- 5.5e-3i 1/s); the 6-DOF run settles into wave-driven motion about its
+* P_H 5 % ABS (Table 1's 5 % row): region I by the slow-motion model (yaw pair
+  -1.3e-4 +- 5.5e-3i 1/s, surge pair -1.2e-4 +- 4.7e-3i); the 6-DOF run settles into wave-driven motion about its
   equilibrium (yaw 5 deg to 0.27 deg in 6000 s).
 * P_H 1 % (the bundled case, the paper's Fig. 6 region III): Hopf by the slow-motion
   model (3.9e-4 +- 3.37e-3i 1/s, 1864 s with Clarke's added masses; 4.5e-4 +- 3.28e-3i,
@@ -84,10 +84,48 @@ def test_the_vessel_case_lines_are_the_turret_cases_legs():
         assert np.array_equal(lines[key], legs[key]), key
 
 
+def test_locking_the_turret_adds_little_yaw_stiffness():
+    # the lines' yaw moment about the CG per rad of heading at the calm equilibrium:
+    # locked (fairleads on the hull, the vessel case) against free (the turret case,
+    # whose bearing carries no static moment); measured -1.75e7 free, -1.99e7 locked
+    # N m/rad: 2.3e6 more, against the current's 7.47e7 N m/rad (3.1 %)
+    turret = api.load(TURRET).system
+    vessel = api.load(WAVES, ["waves.hs_m=1e-9"]).system
+    x3 = find_equilibria(turret)[0][0]
+    x6 = find_equilibria(vessel)[0][0]
+    pv6 = {**vessel.params(), "wave_scale": 0.0}
+    e = 1e-3
+
+    def free(d):
+        y = x3.copy()
+        y[2] += d
+        return turret._totals(y, turret.params())[0][2]
+
+    def locked(d):
+        pos = x6[:6].copy()
+        pos[5] += d
+        return vessel._horizontal(pos, pv6)[5]
+
+    k_free, k_locked = (free(e) - free(-e)) / (2 * e), (locked(e) - locked(-e)) / (2 * e)
+    y = turret.rest_state(x3[:4])
+    current = (turret.case.hull_loads.loads(-y[4], -y[5], 0.0)[2]
+               - turret.case.hull_loads.loads(*_turned(y, e), 0.0)[2]) / e
+    assert k_locked < k_free < 0.0  # both restore; the locked turret a little more
+    assert abs(k_locked - k_free) < 0.05 * abs(current)
+
+
+def _turned(y, e):
+    """The water's velocity (wx, wy) relative to the hull turned by ``e`` [rad] (body)."""
+    c, s = np.cos(e), np.sin(e)
+    return -(c * y[4] + s * y[5]), -(-s * y[4] + c * y[5])
+
+
 @pytest.mark.slow
 def test_a_stable_case_settles_into_wave_motion_about_its_equilibrium():
     region, lam = _slow_pair(_turret(5.0).system)
-    assert region == "I" and lam.real < 0  # measured -1.32e-4 + 5.51e-3i 1/s
+    # the least stable pair measured -1.16e-4 + 4.70e-3i 1/s (surge; yaw -1.32e-4 +
+    # 5.51e-3i)
+    assert region == "I" and lam.real < 0
     system, ds = _run(5.0, 6000.0, 5.0)
     t, psi = ds.time.values, np.degrees(ds.psi.values)
     late = t > 4500.0

@@ -26,12 +26,25 @@ def classify_point(system, p=None) -> dict:
             "region": system.region(states, p), "heading_offset": offset}
 
 
+def _check_ranges(system, keys: tuple[str, str], values) -> None:
+    """CaseError (naming the field) unless the case is valid at each axis's ends: case
+    fields set as system parameters (e.g. ``waves.hs_m``) are not validated per point."""
+    rebuilder = getattr(system, "rebuilder", None)
+    if rebuilder is None:
+        return
+    for key, v in zip(keys, values, strict=True):
+        if key not in system.param_names and v.size:
+            for end in (float(v.min()), float(v.max())):
+                rebuilder.validate({key: end})
+
+
 def chart_grid(system, keys: tuple[str, str], values_a, values_b, case_hash: str = "",
                progress: Callable[[int, int], None] | None = None) -> xr.Dataset:
     """The classification of every point of the grid ``values_a`` x ``values_b`` of the
     two parameters or case fields ``keys``; a point whose equilibria cannot be found is
     labelled '?' (counts NaN)."""
     va, vb = np.asarray(values_a, float), np.asarray(values_b, float)
+    _check_ranges(system, keys, (va, vb))
     shape = (va.size, vb.size)
     counts = {k: np.full(shape, np.nan) for k in ("n_equilibria", "n_stable", "heading_offset")}
     labels = np.full(shape, "", dtype=object)
