@@ -8,18 +8,18 @@ What the runs show (measured here, all from a 5 deg yaw offset at the equilibriu
 
 * P_H 5 % ABS (Table 1's 5 % row): region I by the slow-motion model (yaw pair
   -1.3e-4 +- 5.5e-3i 1/s, surge pair -1.2e-4 +- 4.7e-3i); the 6-DOF run settles into wave-driven motion about its
-  equilibrium (yaw 5 deg to 0.27 deg in 6000 s).
+  equilibrium (yaw 5 deg to 0.29 deg in 6000 s).
 * P_H 1 % (the bundled case, the paper's Fig. 6 region III): Hopf by the slow-motion
   model (3.9e-4 +- 3.37e-3i 1/s, 1864 s with Clarke's added masses; 4.5e-4 +- 3.28e-3i,
   1918 s, with the database's infinite-frequency added masses); the 6-DOF run fishtails
   into a limit cycle in yaw and sway.
 * Its period: with the radiation memory left out (``radiation: none``: the added mass
   A_inf on the velocity relative to the water, as the slow-motion model has its added
-  mass) the first cycle lasts 1563 s (the Hopf period 1918 s; the cycle shortens as it
-  grows) and the limit cycle 1165 s, +-64 deg; the slow-motion model's own limit cycle
-  with the same added masses (moorsim simulate, 24000 s): 1211 s, +-66.9 deg, 4 % and
-  3 deg apart. With the radiation memory (``convolution``, the bundled case) the cycle is
-  2470 s and +-54 deg: the memory is driven by the velocity over ground (a steady
+  mass) the first cycle lasts 1572 s (the Hopf period 1918 s; the cycle shortens as it
+  grows) and the limit cycle 1169 s, +-64 deg; the slow-motion model's own limit cycle
+  with the same added masses (moorsim simulate, 24000 s): 1211 s, +-66.9 deg, 3.5 % and
+  2.6 deg apart. With the radiation memory (``convolution``, the bundled case) the cycle is
+  2484 s and +-54 deg: the memory is driven by the velocity over ground (a steady
   current radiates nothing, docs/wave-time-domain.md), so A(omega) - A_inf acts on the
   motion over ground while the slow-motion model's whole added mass acts on the motion
   through the water; for a hull yawing +-54 deg in a 1 m/s current the two differ by
@@ -129,9 +129,9 @@ def test_a_stable_case_settles_into_wave_motion_about_its_equilibrium():
     system, ds = _run(5.0, 6000.0, 5.0)
     t, psi = ds.time.values, np.degrees(ds.psi.values)
     late = t > 4500.0
-    # the 5 deg offset dies out (measured 0.27 deg in the last 1500 s, the first-order
+    # the 5 deg offset dies out (measured 0.29 deg in the last 1500 s, the first-order
     # head-sea yaw is nil); the hull surges about its static offset (6-DOF statics
-    # measured x -14.9 m; last 1500 s mean within 1 m)
+    # x -15.07 m; the last 1500 s: mean -15.36 m, standard deviation 0.54 m)
     assert np.abs(psi[late]).max() < 1.0
     x_eq = find_equilibria(system)[0][0][0]
     assert abs(ds.x.values[late].mean() - x_eq) < 1.5
@@ -151,9 +151,9 @@ def test_the_hopf_case_fishtails_with_the_slow_motion_period():
     t, psi = ds.time.values, np.degrees(ds.psi.values)
     ups = _cycles(t, psi)
     first, late = ups[1] - ups[0], np.diff(ups[-4:]).mean()
-    # predicted (no fit): the first cycle near the Hopf period (measured 1563 s, 0.81 of
+    # predicted (no fit): the first cycle near the Hopf period (measured 1572 s, 0.82 of
     # it), the limit cycle the slow-motion model's own (1211 s, +-66.9 deg from moorsim
-    # simulate of the turret case with these added masses; measured 1165 s, +-64 deg)
+    # simulate of the turret case with these added masses; measured 1169 s, +-64.3 deg)
     assert 0.7 * hopf_period < first < 1.1 * hopf_period
     assert late == pytest.approx(1211.0, rel=0.08)
     amp = np.abs(psi[t > t[-1] - 2 * late]).max()
@@ -169,10 +169,10 @@ def test_the_hopf_case_fishtails_with_the_slow_motion_period():
 def test_regression_snapshot_the_fishtailing_with_the_radiation_memory():
     # REGRESSION SNAPSHOT (moorsim's own answer, the bundled case's convolution): the
     # limit cycle is slower than the slow-motion model's (see the module docstring);
-    # measured 2470 s, +-54 deg, sway +-200 m
+    # measured 2484 s, +-54.4 deg, sway +-205 m
     _, ds = _run(1.0, 16000.0, 5.0)
     t, psi = ds.time.values, np.degrees(ds.psi.values)
     ups = _cycles(t, psi)
     late = np.diff(ups[-3:]).mean()
-    assert late == pytest.approx(2470.0, rel=0.05)
+    assert late == pytest.approx(2484.0, rel=0.05)
     assert np.abs(psi[t > t[-1] - late]).max() == pytest.approx(54.0, abs=4.0)

@@ -56,6 +56,17 @@ def test_the_hopf_boundary_in_head_seas(system):
     assert below.attrs["region"] == "I" and above.attrs["region"] == "III"
 
 
+def test_continuation_in_hs_finds_the_same_hopf_point(system):
+    # the continuation's Hopf test function on the branch of A, against the bisection of
+    # the eigenvalue above (measured 1.31482 m); started at Hs 1 m (the step scale is the
+    # start value: from Hs 0 the steps are 1e-3 small)
+    from moorsim.analysis.branches import continuation
+
+    ds = continuation(system.with_params({"waves.hs_m": 1.0}), "waves.hs_m", (0.0, 3.0))
+    hopf = ds.special_mu.values[ds.special_kind.values == "hopf"]
+    assert hopf.size == 1 and hopf[0] == pytest.approx(HS_STAR, abs=0.01)
+
+
 def test_chart_over_turret_position_and_hs(system):
     ds = chart_grid(system, ("turret.x_L", "waves.hs_m"), [0.30, 0.35, 0.45], [0.0, 2.0])
     # aft of the static limit: II in calm water, V in Hs 2 m (B/B' unstable too); just
