@@ -7,8 +7,8 @@ seas with the 2 kn current) against the slow-motion (3-DOF) analysis of the turr
 What the runs show (measured here, all from a 5 deg yaw offset at the equilibrium):
 
 * P_H 5 % ABS (Table 1's 5 % row): region I by the slow-motion model (yaw pair
-  -1.3e-4 +- 5.5e-3i 1/s, surge pair -1.2e-4 +- 4.7e-3i); the 6-DOF run settles into wave-driven motion about its
-  equilibrium (yaw 5 deg to 0.29 deg in 6000 s).
+  -1.3e-4 +- 5.5e-3i 1/s, surge pair -1.2e-4 +- 4.7e-3i); the 6-DOF run settles into
+  wave-driven motion about its equilibrium (yaw 5 deg to 0.29 deg in 6000 s).
 * P_H 1 % (the bundled case, the paper's Fig. 6 region III): Hopf by the slow-motion
   model (3.9e-4 +- 3.37e-3i 1/s, 1864 s with Clarke's added masses; 4.5e-4 +- 3.28e-3i,
   1918 s, with the database's infinite-frequency added masses); the 6-DOF run fishtails

@@ -13,7 +13,6 @@ B/B' loses its stability too (region II to V)."""
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 from scipy.optimize import brentq
 
