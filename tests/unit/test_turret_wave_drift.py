@@ -146,3 +146,18 @@ def test_waves_without_a_database_are_refused():
     raw.pop("hydro")
     with pytest.raises(CaseError, match="hydro.database"):
         api.load(CASE, raw=raw)
+
+
+def test_cases_fields_show_the_sea_state_with_units(monkeypatch, capsys):
+    from moorsim import cli
+
+    monkeypatch.setattr("sys.argv", ["moorsim", "cases", "--fields", "--kind", "turret"])
+    try:
+        cli.main()
+    except SystemExit as done:
+        assert done.code in (0, None)
+    out = capsys.readouterr().out
+    for field, unit in (("waves.hs_m", "[m]"), ("waves.tp_s", "[s]"),
+                        ("waves.direction_deg", "[deg]"), ("hydro.database", "path")):
+        line = next(ln for ln in out.splitlines() if field in ln)
+        assert unit in line, (field, line)

@@ -1,7 +1,8 @@
 # The Garza-Rios & Bernitsas (1997) FPSO tanker's frequency-domain database, for the
 # turret case garzarios1997-fpso in waves (garzarios1997-fpso-waves) and the mean wave
 # drift among its slow-motion loads (the turret case's waves: section).
-# How the bundled NetCDF was made (once; tests never run the panel solve):
+# How the bundled NetCDF was made (once; tests never run the panel solve; 1300 panels
+# with the lid, 7.5 minutes on a loaded 2-core machine):
 #   moorsim hydro garzarios1997-tanker -o src/moorsim/cases/data/garzarios1997-tanker.nc
 # Deep water: the paper's 1000 m is deep for every frequency here (k h >= 4.1 at
 # 0.2 rad/s, tanh 0.9995), and the Aranha wave drift damping is the deep-water formula.
