@@ -15,9 +15,11 @@ from .continuation import Branch, Problem, continue_branch, switch_branch
 from .equilibria import find_equilibria
 
 
-def parameter_problem(system, param: str) -> tuple[Problem, float]:
+def parameter_problem(system, param: str, span: float = 0.0) -> tuple[Problem, float]:
     """``F(x, mu)``: the system's residual with ``param`` (a parameter or a case field)
-    set to ``mu``; and the system's own value of it."""
+    set to ``mu``; and the system's own value of it. The parameter's scale (which sets
+    the arclength steps) is its value, or a tenth of the range ``span`` where that is
+    larger (a start at zero, such as calm water, Hs = 0)."""
     if param in system.param_names:
         def member_p(mu):
             return system, {param: mu}
@@ -40,7 +42,7 @@ def parameter_problem(system, param: str) -> tuple[Problem, float]:
         return s.jacobian(x, p)
 
     return Problem(f, len(system.state_names), fx=fx, x_scale=system.state_scales(),
-                   mu_scale=max(abs(mu0), 1e-3)), mu0
+                   mu_scale=max(abs(mu0), 0.1 * abs(span), 1e-3)), mu0
 
 
 def _on(branch: Branch, x: np.ndarray, scale: np.ndarray) -> bool:
@@ -56,7 +58,7 @@ def continuation(system, param: str, mu_range: tuple[float, float], step: float 
     and ``start_inside``, the middle of the range. A branch that cannot go on stops with
     its reason in ``branch_stopped``; its points are kept."""
     lo, hi = sorted(mu_range)
-    prob, mu0 = parameter_problem(system, param)
+    prob, mu0 = parameter_problem(system, param, hi - lo)
     if not lo <= mu0 <= hi:
         if not start_inside:
             raise CaseError(f"continuation range {lo:g}..{hi:g} of {param!r} must contain "
