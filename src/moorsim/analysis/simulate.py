@@ -179,6 +179,9 @@ def run(system, y0: np.ndarray, t_end: float, dt: float, rtol: float, events,
     is met exactly by splitting the integration there. Returns a :class:`RunResult`.
     Raises :class:`SimulationError` if the integrator fails or a state is not finite.
     """
+    check = getattr(system, "check_run", None)  # a system may refuse the run
+    if check is not None:
+        check(method, checkpoint is not None)
     h, memory = _memory(system, method, dt, step, t_end)
     key = _key(system, y0, t_end, rtol, (dt, h), case_hash, method)
     saved = _load_checkpoint(checkpoint, key, memory)

@@ -20,6 +20,7 @@ from ..hydro.panel import cached
 from ..hydro.pipeline import derive
 from ..model.case import Failure, InitialCondition, SimulationSettings
 from ..model.floating import FloatingBody, VesselCase
+from ..model.line_dynamics import LineDynamics
 from ..model.shore import Fender, JettyLine, LoadCurve, ShoreMooring, shore_arrays
 from ..physics import waves as wv
 from ..physics.shore import branch_tension, unstretched_length
@@ -312,7 +313,15 @@ def to_vessel(spec: VesselCaseSpec, source: str) -> VesselCase:
                       wind_direction_rad=math.radians(wind.direction_deg) if wind else 0.0,
                       gusts=gust,
                       length_m=spec.body.length_m, wave_point_m=point, simulation=settings,
-                      method=sim.method, spec=spec, failures=failures_of(spec.failures))
+                      method=sim.method, spec=spec, failures=failures_of(spec.failures),
+                      line_dynamics=line_dynamics_of(m))
+
+
+def line_dynamics_of(m) -> LineDynamics | None:
+    """The MoorDyn settings of a ``mooring`` section (None: quasi-static lines)."""
+    if m.line_dynamics != "moordyn":
+        return None
+    return LineDynamics(**m.moordyn.model_dump())
 
 
 def failures_of(specs) -> tuple[Failure, ...]:

@@ -321,6 +321,28 @@ class FenderSpec(Strict):
         return self
 
 
+class MoorDynSpec(Strict):
+    """MoorDyn settings of ``line_dynamics: moordyn`` (docs/wave-time-domain.md,
+    "Dynamic lines")."""
+
+    segments: Annotated[int, Field(ge=1, le=500)] = Field(
+        20, description="MoorDyn segments per catenary segment [-]")
+    jetty_segments: Annotated[int, Field(ge=1, le=200)] = Field(
+        4, description="MoorDyn segments per jetty-line element (wire, tail) [-]")
+    time_step_s: Annotated[float, Field(gt=0, le=0.1)] = Field(
+        1.0e-3, description="MoorDyn's internal time step dtM [s]")
+    damping_ratio: Annotated[float, Field(gt=0, le=2)] = Field(
+        0.8, description="internal axial damping of the lines, fraction of critical per "
+                         "segment [-]")
+    jetty_mass_kgpm: Annotated[float, Field(gt=0, le=1e3)] = Field(
+        5.0, description="mass of one jetty-line branch [kg/m] (moorsim's jetty lines "
+                         "are massless)")
+    jetty_diameter_m: Annotated[float, Field(gt=0, le=1)] = Field(
+        0.05, description="volume-equivalent diameter of one jetty-line branch [m]")
+    ic_time_s: Annotated[float, Field(ge=0, le=3600)] = Field(
+        120.0, description="longest dynamic relaxation of MoorDyn's initial condition [s]")
+
+
 class VesselMooringSpec(Strict):
     """Moorings: catenary lines (the line engine, quasi-static, 6-DOF fairlead loads)
     and/or linear springs about the earth origin (horizontal) and rest (vertical)."""
@@ -340,6 +362,12 @@ class VesselMooringSpec(Strict):
                                           "bollards in earth axes [m]")
     fenders: list[FenderSpec] = Field(default_factory=list, description="fenders against "
                                       "panels fixed in earth")
+    line_dynamics: Literal["quasi-static", "moordyn"] = Field(
+        "quasi-static", description="catenary and jetty lines in a simulation: "
+                                    "quasi-static (the line engine) or dynamic in MoorDyn "
+                                    "(coupled every step; fenders stay in moorsim)")
+    moordyn: MoorDynSpec = Field(default_factory=MoorDynSpec,
+                                 description="MoorDyn settings (line_dynamics: moordyn)")
 
     @model_validator(mode="after")
     def _depth(self) -> VesselMooringSpec:
@@ -417,7 +445,27 @@ class VesselCaseSpec(Strict):
             raise ValueError("radiation: convolution needs a fixed-step simulation.method "
                              "(RK4 or ABM4)")
         _bollards_outside(self)
+        _dynamic_lines(self)
         return self
+
+
+def _dynamic_lines(spec: VesselCaseSpec) -> None:
+    """``line_dynamics: moordyn`` needs lines, RK4 without the convolution, and no
+    failures (MoorDyn is advanced once a step and its state cannot be switched)."""
+    m = spec.mooring
+    if m.line_dynamics != "moordyn":
+        return
+    where = "mooring.line_dynamics: moordyn"
+    if not m.lines and not m.jetty_lines:
+        raise ValueError(f"{where}: the case has no lines; allowed: with mooring.lines or "
+                         "mooring.jetty_lines")
+    if spec.simulation.method != "RK4" or spec.radiation == "convolution":
+        raise ValueError(f"{where}: simulation.method {spec.simulation.method!r} with "
+                         f"radiation {spec.radiation!r} is not allowed; allowed: RK4 with "
+                         "radiation state-space or none")
+    if spec.failures:
+        raise ValueError(f"{where}: failures are not allowed with dynamic lines; "
+                         "allowed: line_dynamics: quasi-static")
 
 
 def _bollards_outside(spec: VesselCaseSpec) -> None:

@@ -13,6 +13,7 @@ import numpy as np
 import xarray as xr
 
 from .case import Failure, SimulationSettings
+from .line_dynamics import LineDynamics
 from .lines import MooringSystem
 from .shore import ShoreMooring
 from .waves import WaveComponents
@@ -98,7 +99,10 @@ class VesselCase:
     ``wind_model`` with its speed and direction, and ``gusts`` (a
     :class:`moorsim.physics.wind.Gusts`, None: steady) added to the speed; ``length_m``
     the length scale (hull length or body size) of nondimensional output; ``failures``:
-    the lines that break during a simulation (:class:`moorsim.model.case.Failure`).
+    the lines that break during a simulation (:class:`moorsim.model.case.Failure`);
+    ``line_dynamics``: None (quasi-static lines) or the MoorDyn settings with which a
+    simulation runs the catenary and jetty lines dynamically
+    (:mod:`moorsim.system.moordyn_lines`).
     """
 
     name: str
@@ -126,3 +130,4 @@ class VesselCase:
     method: str = "RK4"
     spec: object | None = None
     failures: tuple[Failure, ...] = ()
+    line_dynamics: LineDynamics | None = None

@@ -217,6 +217,10 @@ class BaseSystem:
         """Default integration method (a name of :data:`moorsim.numerics.integrate.METHODS`)."""
         return "DOP853"
 
+    def check_run(self, method: str, checkpoint: bool) -> None:
+        """Refuse (CaseError) a simulation with integrator ``method`` (with a
+        checkpoint: ``checkpoint``) that this system cannot run (default: any runs)."""
+
     def stepper(self, method: str):
         """A compiled fixed-step sweep ``step(t0, y0, h, n) -> states (n, m)`` of
         :meth:`rhs` for ``method`` (one of ``FIXED``), or None (default: the Python

@@ -95,6 +95,8 @@ class VesselSystem(BaseSystem):
         self._mbl_all = (np.zeros(0) if case.mooring is None else
                          case.mooring.arrays()["mbl"].copy())  # [N], in _lines_all order
         self._broken: tuple[str, ...] = ()  # lines broken in a simulation (failures)
+        self._held = np.zeros(6)  # a held earth load [N, N m]: MoorDyn's lines (bare)
+        self._dynamic = None  # the MoorDyn lines of the last run (line_dynamics)
         self._waves(case)
 
     def _waves(self, case: VesselCase) -> None:
@@ -240,6 +242,7 @@ class VesselSystem(BaseSystem):
         f[5] += pv["steady_mz"]
         if self.case.mooring is not None:
             f += self._lines6(pos) + self._trim
+        f += self._held
         out = f.copy()
         out[0], out[1] = c * f[0] + s * f[1], -s * f[0] + c * f[1]
         out[3], out[4] = c * f[3] + s * f[4], -s * f[3] + c * f[4]
@@ -412,12 +415,69 @@ class VesselSystem(BaseSystem):
         """A compiled fixed-step sweep ``step(t0, y0, h, n) -> states (n, m)`` of this
         system for ``method``, or None where only the reference :meth:`rhs` covers the
         case (see :mod:`moorsim.system.vessel_kernel`)."""
+        if self.case.line_dynamics is not None:
+            return self._coupled_stepper(method)
         if method != "RK4" or not self._compiled_covers():
             return None
         model = self._compiled_model()
         if model is None:
             return None
         return lambda t0, y0, h, n: compiled_rk4(model, self.rhs, t0, y0, h, n)
+
+    def check_run(self, method: str, checkpoint: bool) -> None:
+        """Refuse what a run with MoorDyn's lines cannot do (:mod:`moorsim.system.
+        moordyn_lines`): another integrator than RK4, the convolution, a checkpoint."""
+        if self.case.line_dynamics is None:
+            return
+        if method != "RK4" or self.case.radiation == "convolution":
+            raise CaseError(f"simulation.method: {method!r} with radiation "
+                            f"{self.case.radiation!r} is not allowed with "
+                            "mooring.line_dynamics: moordyn (MoorDyn is advanced once a "
+                            "step); allowed: RK4 with radiation state-space or none")
+        if checkpoint:
+            raise CaseError("checkpoint: a run with mooring.line_dynamics: moordyn cannot "
+                            "be checkpointed or resumed (MoorDyn's line state is not "
+                            "saved); allowed: run it without a checkpoint")
+
+    def _coupled_stepper(self, method: str):
+        """The RK4 stepper of the vessel coupled to MoorDyn's lines, a fresh MoorDyn
+        model for each run (:func:`moorsim.system.moordyn_lines.coupled_stepper`)."""
+        from ..lines.moordyn_input import moordyn_input
+        from .moordyn_lines import MoorDynLines, coupled_stepper
+
+        self.check_run(method, False)
+        case, pv = self.case, self.params()
+        db = case.body.database
+        spec = moordyn_input(case.mooring, case.shore, case.line_dynamics,
+                             self._water_depth(), float(db.attrs.get("rho", 1025.0)),
+                             float(db.attrs.get("g", 9.80665)))
+        self._dynamic = MoorDynLines(spec, (float(pv["current_speed"]),
+                                            float(pv["current_direction"])))
+        return coupled_stepper(self._bare(), self._dynamic)
+
+    def _water_depth(self) -> float:
+        """The lines' water depth [m] (the database's where there are no catenaries;
+        1000 m for deep water)."""
+        if self.case.mooring is not None:
+            return float(self.case.mooring.depth)
+        db = self.case.body.database
+        depth = float(db.coords["water_depth"]) if "water_depth" in db.coords else \
+            float(db.attrs.get("water_depth", np.inf))
+        return depth if np.isfinite(depth) else 1000.0
+
+    def _bare(self) -> VesselSystem:
+        """This system without the lines MoorDyn carries (catenaries and jetty lines;
+        fenders stay), the ballast trim of the moored case kept."""
+        from ..model.shore import ShoreMooring
+
+        new = copy.copy(self)
+        sh = self.case.shore
+        fenders = ShoreMooring((), sh.fenders) if sh is not None and sh.fenders else None
+        new.case = dataclasses.replace(self.case, mooring=None, shore=fenders,
+                                       line_dynamics=None)
+        new._shore_geo = geometry(fenders.arrays()) if fenders is not None else None
+        new._held = np.zeros(6)
+        return new
 
     def _compiled_covers(self) -> bool:
         case = self.case
@@ -609,10 +669,43 @@ class VesselSystem(BaseSystem):
         new._broken = (*self._broken, name)
         return new
 
+    def _dynamic_outputs(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
+        """With MoorDyn's lines, after a run: the dynamic tensions at the times ``t``
+        [s] (``fairlead_tension``, ``jetty_tension`` and their utilisations, replacing
+        the quasi-static ones) and the quasi-static ones at the same states beside them
+        (``fairlead_tension_quasi_static``, ``jetty_tension_quasi_static``)."""
+        md = self._dynamic
+        if md is None or not md.times or self.case.line_dynamics is None:
+            return {}
+        ten = md.tensions_at(t)
+        static = self.outputs(y.T)
+        out = {}
+        for name, idx, util in (("fairlead_tension", md.spec.catenary_point,
+                                 "line_utilisation"),
+                                ("jetty_tension", md.spec.jetty_point,
+                                 "jetty_utilisation")):
+            if not idx:
+                continue
+            qs = static[name]
+            dyn = ten[list(idx)]
+            out[name] = qs._replace(values=dyn, long_name=qs.long_name + " (MoorDyn)")
+            out[f"{name}_quasi_static"] = qs._replace(
+                long_name=qs.long_name + " (quasi-static, at the same states)")
+            mbl = (self._mbl_all if name == "fairlead_tension"
+                   else self.case.shore.arrays()["mbl"])
+            out[util] = static[util]._replace(values=dyn / mbl[:, None])
+        if "fairlead_tension" in out:
+            dyn = out["fairlead_tension"].values
+            out["tension"] = static["tension"]._replace(values=dyn.max(axis=0))
+            out["utilisation"] = static["utilisation"]._replace(
+                values=out["line_utilisation"].values.max(axis=0))
+        return out
+
     def time_outputs(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
         """Wave elevation along a run: at the body (its earth position) and at the case's
         fixed point (if given) [m]."""
         out = self._friction_energy(t, y)
+        out.update(self._dynamic_outputs(np.asarray(t, float), np.asarray(y, float)))
         w = self.case.waves
         if w is None:
             return out
