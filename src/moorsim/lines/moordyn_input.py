@@ -60,13 +60,15 @@ class _Builder:
 
     def line_type(self, name: str, diameter: float, mass: float, ea: float, zeta: float,
                   cd: float, ca: float, cd_ax: float) -> str:
-        self.types.append(f"{name}  {diameter!r}  {mass!r}  {ea!r}  {-zeta!r}  0.0  "
-                          f"{cd!r}  {ca!r}  {cd_ax!r}  0.0")
+        d, m, k, ba, c1, c2, c3 = (float(v) for v in (diameter, mass, ea, -zeta, cd, ca,
+                                                         cd_ax))
+        self.types.append(f"{name}  {d!r}  {m!r}  {k!r}  {ba!r}  0.0  {c1!r}  {c2!r}  "
+                          f"{c3!r}  0.0")
         return name
 
     def line(self, type_name: str, a: int, b: int, length: float, n: int) -> None:
-        self.lines.append(f"{len(self.lines) + 1}  {type_name}  {a}  {b}  {length!r}  "
-                          f"{n}  -")
+        self.lines.append(f"{len(self.lines) + 1}  {type_name}  {a}  {b}  "
+                          f"{float(length)!r}  {int(n)}  -")
 
 
 def moordyn_input(mooring: MooringSystem | None, shore: ShoreMooring | None,

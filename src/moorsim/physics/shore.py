@@ -56,27 +56,54 @@ def curve_tension(x: float, k: int, ckind, cx, ct, cn, cc) -> float:
 def series_split(e: float, wire: int, tail: int, ckind, cx, ct, cn, cc):
     """(tension [N], wire elongation [m]) of one branch at total elongation ``e`` [m]:
     the wire alone (``tail`` < 0) or wire and tail in series, the split ``e = e_w + e_t``
-    with equal tensions by bisection (both curves nondecreasing: one root), to a bracket
-    of :data:`SERIES_TOL` e."""
+    with equal tensions by the Illinois method (regula falsi with the retained end's
+    value halved; both curves nondecreasing: one root, kept bracketed; a trial outside
+    the bracket is bisected) to a bracket of :data:`SERIES_TOL` e or an exact root.
+    A linear pair is solved by the first trial; a curved one in about ten, where
+    bisection took about fifty."""
     if e <= 0.0:
         return 0.0, e
     if tail < 0:
         return curve_tension(e, wire, ckind, cx, ct, cn, cc), e
     lo, hi = 0.0, e
+    glo = -curve_tension(e, tail, ckind, cx, ct, cn, cc)
+    ghi = curve_tension(e, wire, ckind, cx, ct, cn, cc)
+    side = 0
     for _ in range(200):
-        mid = 0.5 * (lo + hi)
+        mid = lo - glo * (hi - lo) / (ghi - glo) if ghi > glo else 0.5 * (lo + hi)
+        if not lo < mid < hi:
+            mid = 0.5 * (lo + hi)
+            if not lo < mid < hi:
+                break
         g = (curve_tension(mid, wire, ckind, cx, ct, cn, cc)
              - curve_tension(e - mid, tail, ckind, cx, ct, cn, cc))
         if g > 0.0:
-            hi = mid
+            hi, ghi = mid, g
+            if side == 1:
+                glo *= 0.5
+            side = 1
+        elif g < 0.0:
+            lo, glo = mid, g
+            if side == -1:
+                ghi *= 0.5
+            side = -1
         else:
-            lo = mid
+            lo = hi = mid
+            break
         if hi - lo <= SERIES_TOL * e:
             break
     ew = 0.5 * (lo + hi)
     tw = curve_tension(ew, wire, ckind, cx, ct, cn, cc)
     tt = curve_tension(e - ew, tail, ckind, cx, ct, cn, cc)
     return 0.5 * (tw + tt), ew
+
+
+@numba.njit(cache=True, inline="always")
+def turn_into(rot: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
+    """``out = rot @ p`` for a (3, 3) ``rot`` and (3,) ``p``, written out (numba's ``@``
+    calls BLAS and allocates: microseconds on a 3-vector)."""
+    for a in range(3):
+        out[a] = rot[a, 0] * p[0] + rot[a, 1] * p[1] + rot[a, 2] * p[2]
 
 
 @numba.njit(cache=True)
@@ -96,8 +123,9 @@ def jetty_loads(pos, rot, chock, bollard, length, n_par, wire, tail, ckind, cx, 
     """Every jetty line's pull on the body at its chock (moving with the body's
     rotation ``rot``) along the chock-bollard line, added to ``out`` (6,) earth; each
     line's tension [N] (n branches) into ``tension``."""
+    arm = np.empty(3)
     for i in range(length.size):
-        arm = rot @ chock[i]
+        turn_into(rot, chock[i], arm)
         d0 = bollard[i, 0] - pos[0] - arm[0]
         d1 = bollard[i, 1] - pos[1] - arm[1]
         d2 = bollard[i, 2] - pos[2] - arm[2]
@@ -118,19 +146,20 @@ def fender_loads(pos, rot, vel, omega, contact, panel, normal, fcurve, mu, veps,
     on the contact's velocity in the panel plane (``vel`` the reference point's, ``omega``
     the body's angular velocity, earth axes); added to ``out`` (6,) earth. The normal
     force [N] into ``force``, the friction's dissipated power [W] (>= 0) into ``power``."""
+    arm, v, vt = np.empty(3), np.empty(3), np.empty(3)
     for i in range(fcurve.size):
-        arm = rot @ contact[i]
+        turn_into(rot, contact[i], arm)
         n = normal[i]
         delta = 0.0
         for a in range(3):
             delta += (panel[i, a] - pos[a] - arm[a]) * n[a]
         fn = curve_tension(delta, fcurve[i], ckind, cx, ct, cn, cc)
-        v = np.empty(3)
         v[0] = vel[0] + omega[1] * arm[2] - omega[2] * arm[1]
         v[1] = vel[1] + omega[2] * arm[0] - omega[0] * arm[2]
         v[2] = vel[2] + omega[0] * arm[1] - omega[1] * arm[0]
         vn = v[0] * n[0] + v[1] * n[1] + v[2] * n[2]
-        vt = v - vn * n
+        for a in range(3):
+            vt[a] = v[a] - vn * n[a]
         s = math.sqrt(vt[0] ** 2 + vt[1] ** 2 + vt[2] ** 2)
         ratio = s / veps[i]
         factor = math.tanh(ratio) / s if ratio > 1e-8 else 1.0 / veps[i]

@@ -31,6 +31,7 @@ quasi-static lines.
 from __future__ import annotations
 
 import ctypes
+import logging
 import os
 import shutil
 import tempfile
@@ -44,6 +45,8 @@ from ..errors import CaseError, SimulationError
 from ..lines.moordyn_input import MoorDynInput
 from ..numerics.memory import rk4
 from ..physics.shore import rotation
+
+LOG = logging.getLogger(__name__)
 
 
 def _moordyn():
@@ -136,12 +139,17 @@ class MoorDynLines:
         x0, _ = point_kinematics(self.y, self.spec.points, self.current)
         x1, _ = point_kinematics(y1, self.spec.points, self.current)
         vel = (x1 - x0) / h
-        f = np.array(moordyn.Step(self.md, x0.ravel().tolist(), vel.ravel().tolist(),
-                                  self.t, h))
+        try:
+            f = np.array(moordyn.Step(self.md, x0.ravel().tolist(), vel.ravel().tolist(),
+                                      self.t, h))
+        except RuntimeError as err:
+            f = np.full(x0.size, np.nan)
+            LOG.error("MoorDyn at t = %.6g s: %s", self.t, err)
         if not np.all(np.isfinite(f)):
             raise SimulationError(f"MoorDyn's line forces are not finite at t = "
                                   f"{self.t + h:.6g} s: shorten mooring.moordyn."
-                                  "time_step_s or add segments")
+                                  "time_step_s (MoorDyn's explicit step) or change "
+                                  "the segments")
         self.loads[0] = self.loads[1]
         self._take(self.t + h, y1, f)
 

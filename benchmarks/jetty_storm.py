@@ -1,0 +1,90 @@
+"""The jetty tanker in a 3-hour irregular sea: moorsim with quasi-static lines against
+the same case with its jetty lines in MoorDyn, in the same run (issue 12).
+
+The case: ``vanoortmerssen-tanker-jetty`` as bundled (van Oortmerssen's 200 000 dwt
+tanker at an open jetty on four lines, each two wires with nylon tails, and two stiff
+fenders with friction; a Pierson-Moskowitz beam sea Hs 2.6 m, Tp 11.5 s in 100
+components; state-space radiation; RK4 at the case's 0.2 s), run for 3 hours.
+
+Printed, each measured in this run:
+* ``moorsim simulate`` with quasi-static lines through :mod:`moorsim.analysis.simulate`
+  (stability, the 3-hour record, outputs, statistics and the frequency-domain check),
+  best of 3, and its real-time factor against the target of 5,000x;
+* the integration alone (the compiled sweep), best of 3;
+* the same case with ``mooring.line_dynamics: moordyn`` (the jetty lines in MoorDyn,
+  fenders in moorsim, MoorDyn's step 2e-4 s: at 1e-3 s the stiff wire-and-tail lines
+  blow up within two minutes), timed over a shorter stretch (``SHORT``) and scaled to
+  3 hours per simulated second (the MoorDyn cost is uniform in time), once;
+* the ratio of the two, and the two runs' sway and roll standard deviations and
+  largest jetty tension over the same stretch (the same case, not a different one).
+The machine may be shared: the load average is printed beside the numbers.
+
+    .venv/bin/python benchmarks/jetty_storm.py
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+
+import numpy as np
+
+from moorsim import api
+from moorsim.analysis.simulate import simulate
+
+CASE, T_END, SHORT = "vanoortmerssen-tanker-jetty", 10800.0, 300.0
+REPEAT = 3
+MOORDYN = ["mooring.line_dynamics=moordyn", "mooring.moordyn.time_step_s=2e-4"]
+
+
+def timed(job, repeat: int = 1):
+    """(result, best wall time [s] of ``repeat`` calls)."""
+    best, out = math.inf, None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = job()
+        best = min(best, time.perf_counter() - t0)
+    return out, best
+
+
+def compare(quasi, dynamic) -> None:
+    """Sway, roll and the largest jetty tension of both runs over the first ``SHORT``."""
+    keep = quasi.time.values <= SHORT
+    for name in ("y", "roll"):
+        a, b = quasi[name].values[keep].std(), dynamic[name].values.std()
+        print(f"std {name:4s} 0-{SHORT:.0f} s: quasi-static {a:.5g}, MoorDyn {b:.5g}")
+    a = quasi.jetty_tension.values[:, keep].max()
+    b = dynamic.jetty_tension.values.max()
+    print(f"largest jetty tension 0-{SHORT:.0f} s: quasi-static {a:.4g} N, MoorDyn {b:.4g} N")
+
+
+def main() -> None:
+    system = api.load(CASE).system
+    y0 = np.zeros(len(system.state_names))
+    print(f"case {CASE}: {system.case.waves.omega.size} components, "
+          f"{len(system.state_names)} states, RK4 at {system.case.simulation.output_step_s} s;"
+          f" load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    simulate(system, t_end_s=20.0)  # compiles or loads the cached kernels
+    quasi, t_sim = timed(lambda: simulate(system, t_end_s=T_END), REPEAT)
+    step = system.stepper("RK4")
+    h = system.case.simulation.output_step_s
+    _, t_int = timed(lambda: step(0.0, y0, h, int(round(T_END / h))), REPEAT)
+    dyn_system = api.load(CASE, overrides=MOORDYN).system
+    dynamic, t_md = timed(lambda: simulate(dyn_system, t_end_s=SHORT))
+    t_md_3h = t_md * T_END / SHORT
+    rows = [("moorsim simulate, quasi-static lines", t_sim, T_END),
+            ("  integration alone (compiled sweep)", t_int, T_END),
+            (f"MoorDyn-coupled simulate ({SHORT:.0f} s, scaled)", t_md_3h, T_END)]
+    print(f"\n{'variant':46s} {'wall [s]':>9s} {'record [s]':>10s} {'x real time':>12s}")
+    for name, wall, rec in rows:
+        print(f"{name:46s} {wall:9.3f} {rec:10.0f} {rec / wall:12.0f}")
+    print(f"\nquasi-static: {T_END / t_sim:.0f}x real time (target >= 5000x); "
+          f"MoorDyn-coupled: {T_END / t_md_3h:.1f}x real time (measured over {SHORT:.0f} s "
+          f"and scaled to 3 h); quasi-static / MoorDyn cost ratio {t_md_3h / t_sim:.0f}x; "
+          f"load average now {os.getloadavg()[0]:.1f}")
+    compare(quasi, dynamic)
+
+
+if __name__ == "__main__":
+    main()
