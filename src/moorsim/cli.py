@@ -209,7 +209,7 @@ def simulate(case: CaseArg, set_: SetOpt = None,
     if t_end_nd is not None:
         t_end = t_end_nd * system.time_scale()
     path = output or api.default_output(system.name, "simulation")
-    ckpt = path.with_name(path.name + ".checkpoint.npz")
+    ckpt = path.with_name(path.name + ".checkpoint.npz") if system.resumable() else None
     ds = _with_progress(lambda cb: run(system, t_end_s=t_end, initial=init, progress=cb,
                                        checkpoint=ckpt, case_hash=loaded.case_hash,
                                        method=method), system.name)

@@ -24,6 +24,10 @@ from ..model.lines import MooringSystem, Segment
 from ..model.shore import ShoreMooring
 from ..physics.shore import branch_tension, curve_tension
 
+#: MoorDyn's tangential added-mass coefficient (moorsim's line types have none): 0.5 as
+#: in MoorDyn's examples; with 0, MoorDyn 2.3.8's initial-condition relaxation of the
+#: IEA semi's chains stops after 3 s, 18 % short of the catenary's vertical load
+CA_AXIAL = 0.5
 HEAD = "--------------------- MoorDyn Input File ------------------------------------"
 
 
@@ -63,7 +67,7 @@ class _Builder:
         d, m, k, ba, c1, c2, c3 = (float(v) for v in (diameter, mass, ea, -zeta, cd, ca,
                                                          cd_ax))
         self.types.append(f"{name}  {d!r}  {m!r}  {k!r}  {ba!r}  0.0  {c1!r}  {c2!r}  "
-                          f"{c3!r}  0.0")
+                          f"{c3!r}  {CA_AXIAL!r}")
         return name
 
     def line(self, type_name: str, a: int, b: int, length: float, n: int) -> None:

@@ -217,6 +217,12 @@ class BaseSystem:
         """Default integration method (a name of :data:`moorsim.numerics.integrate.METHODS`)."""
         return "DOP853"
 
+    def resumable(self) -> bool:
+        """Whether a simulation of this system can be checkpointed and resumed (default:
+        yes; a system with state outside its state vector, such as MoorDyn's lines,
+        cannot)."""
+        return True
+
     def check_run(self, method: str, checkpoint: bool) -> None:
         """Refuse (CaseError) a simulation with integrator ``method`` (with a
         checkpoint: ``checkpoint``) that this system cannot run (default: any runs)."""

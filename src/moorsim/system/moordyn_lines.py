@@ -15,10 +15,10 @@ is explicit and staggered, one MoorDyn advance per outer step ``h``:
    ``y_k`` to its position at ``y_{k+1}`` (constant velocity, the secant), and returns
    the forces at ``t_{k+1}`` on those points, summed into ``F_{k+1}``.
 
-The coupling is first order in ``h``: measured 1.04-1.05 on the IEA-15 semi's
-pitch decay (steps 0.1, 0.05, 0.025 s, the largest surge and pitch differences over
-30 s; tests/verification/test_moordyn_lines.py). The midpoint extrapolation is second order
-for the elastic part of the force, but the fairlead moves at the secant velocity over a
+The coupling is first order in ``h``: measured 1.06 on the IEA-15 semi's pitch decay
+(steps 0.1, 0.05, 0.025 s, the largest surge and pitch differences over 30 s;
+tests/verification/test_moordyn_agreement.py). The midpoint extrapolation is second
+order for the elastic part of the force, but the fairlead moves at the secant velocity over a
 step, so MoorDyn's velocity-dependent forces (internal damping, drag) lag by about half
 a step; the extrapolation still cuts the error by about 20 % against the plain hold
 ``F_k``. The scheme is not iterated: its stability is that of the lag, fine while
@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import ctypes
 import logging
+import math
 import os
 import shutil
 import tempfile
@@ -47,6 +48,9 @@ from ..numerics.memory import rk4
 from ..physics.shore import rotation
 
 LOG = logging.getLogger(__name__)
+#: MoorDyn's start tensions this far (relative to the largest) from the quasi-static
+#: ones are warned: on the IEA semi they are 0.5 % apart, on the jetty tanker 0.2 %
+START_WARN = 0.05
 
 
 def _moordyn():
@@ -97,8 +101,10 @@ class MoorDynLines:
     """One MoorDyn model of a vessel's lines along one run: started at the run's first
     state, then advanced step by step; records the line tensions at each step end."""
 
-    def __init__(self, spec: MoorDynInput, current: tuple[float, float]) -> None:
-        self.spec, self.current = spec, current
+    def __init__(self, spec: MoorDynInput, current: tuple[float, float],
+                 reference=None) -> None:
+        self.spec, self.current, self.reference = spec, current, reference
+        self.start_difference = math.nan  # MoorDyn's start against the quasi-static
         self.md = None
         self.t: float | None = None
         self.y: np.ndarray | None = None
@@ -125,6 +131,21 @@ class MoorDynLines:
         f = np.array(moordyn.Step(self.md, x.ravel().tolist(), [0.0] * x.size, t0, 0.0))
         self._take(t0, y0, f)
         self.loads[0] = self.loads[1].copy()
+        self._check_start(y0)
+
+    def _check_start(self, y0: np.ndarray) -> None:
+        """MoorDyn's tensions after its initial-condition relaxation against the
+        quasi-static ones (``reference(y)``, per coupled point) at the start: the
+        largest difference over the largest tension; warned above :data:`START_WARN`."""
+        if self.reference is None:
+            return
+        qs = np.asarray(self.reference(y0), float)
+        self.start_difference = float(np.max(np.abs(self.tensions[-1] - qs))
+                                      / max(float(np.max(qs)), 1e-300))
+        if self.start_difference > START_WARN:
+            LOG.warning("MoorDyn's lines start %.2g %% off the quasi-static tensions: its "
+                        "initial condition did not settle (lengthen mooring.moordyn."
+                        "ic_time_s, or change the segments)", 100 * self.start_difference)
 
     def held(self) -> np.ndarray:
         """The lines' load (6,) held over the next step: linearly extrapolated to its

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import hashlib
 import logging
 
 import numpy as np
@@ -97,6 +98,7 @@ class VesselSystem(BaseSystem):
         self._broken: tuple[str, ...] = ()  # lines broken in a simulation (failures)
         self._held = np.zeros(6)  # a held earth load [N, N m]: MoorDyn's lines (bare)
         self._dynamic = None  # the MoorDyn lines of the last run (line_dynamics)
+        self._shore_last = None  # (key, answer) of the last _shore_samples
         self._waves(case)
 
     def _waves(self, case: VesselCase) -> None:
@@ -424,6 +426,10 @@ class VesselSystem(BaseSystem):
             return None
         return lambda t0, y0, h, n: compiled_rk4(model, self.rhs, t0, y0, h, n)
 
+    def resumable(self) -> bool:
+        """False with MoorDyn's lines (their state is not saved in a checkpoint)."""
+        return self.case.line_dynamics is None
+
     def check_run(self, method: str, checkpoint: bool) -> None:
         """Refuse what a run with MoorDyn's lines cannot do (:mod:`moorsim.system.
         moordyn_lines`): another integrator than RK4, the convolution, a checkpoint."""
@@ -452,8 +458,34 @@ class VesselSystem(BaseSystem):
                              self._water_depth(), float(db.attrs.get("rho", 1025.0)),
                              float(db.attrs.get("g", 9.80665)))
         self._dynamic = MoorDynLines(spec, (float(pv["current_speed"]),
-                                            float(pv["current_direction"])))
+                                            float(pv["current_direction"])),
+                                     lambda y: self._static_tensions(spec, y))
         return coupled_stepper(self._bare(), self._dynamic)
+
+    def result_attrs(self, p=None) -> dict:
+        """The base attributes and, with MoorDyn's lines after a run, the coupling, how
+        far MoorDyn's start was from the quasi-static lines (largest tension difference
+        over the largest tension) and what was linearised."""
+        out = super().result_attrs(p)
+        md = self._dynamic
+        if self.case.line_dynamics is None or md is None:
+            return out
+        out.update(line_dynamics="moordyn", moordyn_coupling="explicit, staggered, once "
+                   "per RK4 step (first order; moorsim.system.moordyn_lines)",
+                   moordyn_start_difference=md.start_difference,
+                   moordyn_notes="; ".join(md.spec.notes))
+        return out
+
+    def _static_tensions(self, spec, y: np.ndarray) -> np.ndarray:
+        """The quasi-static tension [N] of each of MoorDyn's coupled points at state
+        ``y`` (its catenary's fairlead tension or its jetty line's tension)."""
+        out = self.outputs(np.asarray(y, float)[:, None])
+        ten = np.zeros(len(spec.points))
+        if spec.catenary_point:
+            ten[list(spec.catenary_point)] = out["fairlead_tension"].values[:, 0]
+        if spec.jetty_point:
+            ten[list(spec.jetty_point)] = out["jetty_tension"].values[:, 0]
+        return ten
 
     def _water_depth(self) -> float:
         """The lines' water depth [m] (the database's where there are no catenaries;
@@ -477,6 +509,7 @@ class VesselSystem(BaseSystem):
                                        line_dynamics=None)
         new._shore_geo = geometry(fenders.arrays()) if fenders is not None else None
         new._held = np.zeros(6)
+        new._shore_last = None
         return new
 
     def _compiled_covers(self) -> bool:
@@ -599,17 +632,23 @@ class VesselSystem(BaseSystem):
 
     def _shore_samples(self, y: np.ndarray, p=None):
         """Jetty line tensions (nj, ...) and fender forces and friction power (nf, ...)
-        at the states ``y`` (n, ...) [N, N, W]."""
+        at the states ``y`` (n, ...) [N, N, W]; the last answer is kept (a run's outputs
+        and its friction energy ask for the same record: one pass, not two)."""
         pv = self.params(p)
         flat = np.ascontiguousarray(y[:12].reshape(12, -1))
+        current = (float(pv["current_speed"]), float(pv["current_direction"]))
+        key = (hashlib.blake2b(flat.tobytes(), digest_size=16).digest(), current, y.shape)
+        if self._shore_last is not None and self._shore_last[0] == key:
+            return self._shore_last[1]
         nj, nf = self._shore_geo[2].size, self._shore_geo[9].size
         ten, fn, pw = (np.empty((nj, flat.shape[1])), np.empty((nf, flat.shape[1])),
                        np.empty((nf, flat.shape[1])))
-        shore_samples(flat, float(pv["current_speed"]), float(pv["current_direction"]),
-                      *self._shore_geo, ten, fn, pw)
+        shore_samples(flat, *current, *self._shore_geo, ten, fn, pw)
         tail = y.shape[1:]
-        return (ten.reshape((nj,) + tail), fn.reshape((nf,) + tail),
-                pw.reshape((nf,) + tail))
+        out = (ten.reshape((nj,) + tail), fn.reshape((nf,) + tail),
+               pw.reshape((nf,) + tail))
+        self._shore_last = (key, out)
+        return out
 
     def _shore_outputs(self, y: np.ndarray, p=None) -> dict[str, Output]:
         """Each jetty line's tension and utilisation (dim ``jetty_line``), each fender's

@@ -39,8 +39,9 @@ def surge():
 
 def test_slow_surge_agrees(surge):
     """10 m surge decay (period about 2 min, speed up to 0.47 m/s): measured largest
-    difference 1.50 % of the largest tension, mean 0.33 % (MoorDyn at rest is already
-    0.5 % below the catenary: 20 segments, seabed contact); tolerances 3 % and 0.7 %."""
+    difference 1.54 % of the largest tension, mean 0.33 % (MoorDyn at rest is already
+    0.4 % below the catenaries' vertical load: 20 segments, seabed contact); tolerances
+    3 % and 0.7 %."""
     big, mean = relative(surge)
     assert big < 0.03
     assert mean < 0.007
@@ -67,7 +68,7 @@ def test_outputs_are_the_dynamic_tensions(surge):
 def test_coupling_order():
     """First order in the outer step (module docstring of moorsim.system.moordyn_lines):
     5 deg pitch decay over 30 s at h = 0.1, 0.05, 0.025 s; the ratio of successive
-    differences of surge and pitch measured 2.07 (order 1.05); allowed 1.7-2.5 (order
+    differences of surge and pitch measured 2.08-2.09 (order 1.06); allowed 1.7-2.5 (order
     0.77-1.32): second order (ratio 4) would fail."""
     runs = [decay(30.0, "dpitch_deg=5.0", step=h) for h in ("0.1", "0.05", "0.025")]
     motion = [np.stack([r.x.values, r.pitch.values]) for r in runs]
