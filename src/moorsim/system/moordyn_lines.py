@@ -49,7 +49,8 @@ from ..physics.shore import rotation
 
 LOG = logging.getLogger(__name__)
 #: MoorDyn's start tensions this far (relative to the largest) from the quasi-static
-#: ones are warned: on the IEA semi they are 0.5 % apart, on the jetty tanker 0.2 %
+#: ones are warned: measured 0.64 % on the IEA semi (pitched 5 deg), 0.09 % on the jetty
+#: tanker
 START_WARN = 0.05
 
 
