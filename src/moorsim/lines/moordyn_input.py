@@ -55,9 +55,12 @@ class _Builder:
         self.coupled: list[tuple[float, float, float]] = []
 
     def point(self, kind: str, xyz, mass: float = 0.0, volume: float = 0.0) -> int:
+        """A point (its MoorDyn ID returned): a connector's mass [kg] and volume [m^3],
+        no drag area or added mass (moorsim's connectors have none)."""
         pid = len(self.points) + 1
         x, y, z = (float(v) for v in xyz)
-        self.points.append(f"{pid}  {kind}  {x!r}  {y!r}  {z!r}  {mass!r}  {volume!r}  0  0")
+        self.points.append(f"{pid}  {kind}  {x!r}  {y!r}  {z!r}  {float(mass)!r}  "
+                           f"{float(volume)!r}  0  0")
         if kind == "Coupled":
             self.coupled.append((x, y, z))
         return pid
@@ -111,13 +114,16 @@ def _catenary(b: _Builder, ln, s: LineDynamics) -> int:
     the fairlead's index among the coupled points."""
     segs = ln.segments or (Segment(ln.line_type, ln.length),)
     prev = b.point("Fixed", ln.anchor)
+    anchor, fair = np.asarray(ln.anchor, float), np.asarray(ln.fairlead, float)
+    along = np.cumsum([seg.length for seg in segs]) / sum(seg.length for seg in segs)
     for k, seg in enumerate(segs):
         lt = seg.line_type
         name = b.line_type(f"c{len(b.types) + 1}", lt.d_vol, lt.mass_per_m, lt.ea,
                            s.damping_ratio, lt.cd_normal, lt.ca_normal, lt.cd_axial)
         if k < len(segs) - 1:
             c = ln.connectors[k]
-            nxt = b.point("Free", ln.fairlead, c.mass_kg, c.volume_m3)
+            nxt = b.point("Free", anchor + along[k] * (fair - anchor), c.mass_kg,
+                          c.volume_m3)  # a first guess: on the chord
         else:
             nxt = b.point("Coupled", ln.fairlead)
         b.line(name, prev, nxt, seg.length, s.segments)

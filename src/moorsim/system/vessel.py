@@ -571,7 +571,9 @@ class VesselSystem(BaseSystem):
                                   self._xc if n else empty3.astype(complex),
                                   self._dc if self._dc is not None else empty3),
             current_speed=float(pv["current_speed"]),
-            current_direction=float(pv["current_direction"]))
+            current_direction=float(pv["current_direction"]),
+            scratch=np.zeros((6, 6)),
+            sh_scratch=np.zeros((3, max(sh[2].size, sh[9].size, 1))))
 
     def _friction_energy(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
         """The fenders' friction energy along a run [J]: the dissipated power at the

@@ -112,6 +112,8 @@ class Model(NamedTuple):
     sw: np.ndarray           # (n,) scratch: their sines
     current_speed: float     # [m/s]
     current_direction: float  # [rad]
+    scratch: np.ndarray      # (6, 6) scratch loads of one evaluation (no allocation)
+    sh_scratch: np.ndarray   # (3, max(nj, nf, 1)) scratch tensions, forces, powers
 
 
 @numba.njit(cache=True)
@@ -126,7 +128,7 @@ def _ramp(t: float, ramp_s: float) -> float:
 def _earth_loads(m: Model, pos: np.ndarray, f: np.ndarray, lines: np.ndarray) -> int:
     """Spring, steady load and lines (earth axes) turned into body axes, added to ``f``;
     returns the line solver's code (< 0: use the reference)."""
-    e = np.empty(6)
+    e = m.scratch[3]
     for a in range(6):
         acc = m.steady[a]
         for b in range(6):
@@ -159,9 +161,9 @@ def _add_turned(f: np.ndarray, e: np.ndarray, psi: float) -> None:
 def _shore(m: Model, y: np.ndarray, f: np.ndarray) -> None:
     """Jetty lines and fenders (:func:`moorsim.physics.shore.shore_loads`, earth axes)
     turned into body axes, added to ``f``."""
-    e = np.empty(6)
-    ten, fn, pw = np.empty(m.sh_length.size), np.empty(m.sh_fcurve.size), np.empty(
-        m.sh_fcurve.size)
+    e = m.scratch[4]
+    nj, nf = m.sh_length.size, m.sh_fcurve.size
+    ten, fn, pw = m.sh_scratch[0, :nj], m.sh_scratch[1, :nf], m.sh_scratch[2, :nf]
     shore_loads(y, m.current_speed, m.current_direction, m.sh_chock, m.sh_bollard,
                 m.sh_length, m.sh_n_par, m.sh_wire, m.sh_tail, m.sh_contact, m.sh_panel,
                 m.sh_normal, m.sh_fcurve, m.sh_mu, m.sh_veps, m.sh_ckind, m.sh_cx,
@@ -204,9 +206,9 @@ def _to_basis(m: Model, src: np.ndarray, dst: np.ndarray, t: np.ndarray) -> None
 @numba.njit(cache=True, inline="always")
 def rhs(t: float, y: np.ndarray, dy: np.ndarray, m: Model) -> int:
     """The state derivative into ``dy``; returns the line code (< 0: not solved)."""
-    f = np.zeros(6)
-    mu = np.empty(6)
-    lines = np.empty(6)
+    f, mu, lines = m.scratch[0], m.scratch[1], m.scratch[2]
+    for a in range(6):
+        f[a] = 0.0
     _radiation(m, y, dy, mu)
     for a in range(6):
         acc = -mu[a] - m.damp_quad[a] * abs(y[6 + a]) * y[6 + a]
