@@ -17,7 +17,9 @@ Printed, each measured in this run:
   3 hours per simulated second (the MoorDyn cost is uniform in time), once;
 * the ratio of the two, and the two runs' sway and roll standard deviations and
   largest jetty tension over the same stretch (the same case, not a different one).
-The machine may be shared: the load average is printed beside the numbers.
+The machine may be shared: the load average is printed beside the numbers, and the
+real-time factors by this process's CPU time (which leaves out the waiting for a core)
+beside the wall-clock ones.
 
     .venv/bin/python benchmarks/jetty_storm.py
 """
@@ -38,13 +40,20 @@ REPEAT = 3
 MOORDYN = ["mooring.line_dynamics=moordyn", "mooring.moordyn.time_step_s=2e-4"]
 
 
-def timed(job, repeat: int = 1):
-    """(result, best wall time [s] of ``repeat`` calls)."""
-    best, out = math.inf, None
+CPU = {}  # label -> best process CPU time [s] of the timed job
+
+
+def timed(job, repeat: int = 1, label: str = ""):
+    """(result, best wall time [s] of ``repeat`` calls); the best CPU time of this
+    process in ``CPU[label]`` (on a shared machine the wall time includes waiting for a
+    core, the CPU time does not)."""
+    best, cpu, out = math.inf, math.inf, None
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         out = job()
         best = min(best, time.perf_counter() - t0)
+        cpu = min(cpu, time.process_time() - c0)
+    CPU[label] = cpu
     return out, best
 
 
@@ -66,12 +75,12 @@ def main() -> None:
           f"{len(system.state_names)} states, RK4 at {system.case.simulation.output_step_s} s;"
           f" load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     simulate(system, t_end_s=20.0)  # compiles or loads the cached kernels
-    quasi, t_sim = timed(lambda: simulate(system, t_end_s=T_END), REPEAT)
+    quasi, t_sim = timed(lambda: simulate(system, t_end_s=T_END), REPEAT, "quasi")
     step = system.stepper("RK4")
     h = system.case.simulation.output_step_s
-    _, t_int = timed(lambda: step(0.0, y0, h, int(round(T_END / h))), REPEAT)
+    _, t_int = timed(lambda: step(0.0, y0, h, int(round(T_END / h))), REPEAT, "sweep")
     dyn_system = api.load(CASE, overrides=MOORDYN).system
-    dynamic, t_md = timed(lambda: simulate(dyn_system, t_end_s=SHORT))
+    dynamic, t_md = timed(lambda: simulate(dyn_system, t_end_s=SHORT), 1, "moordyn")
     t_md_3h = t_md * T_END / SHORT
     rows = [("moorsim simulate, quasi-static lines", t_sim, T_END),
             ("  integration alone (compiled sweep)", t_int, T_END),
@@ -83,6 +92,9 @@ def main() -> None:
           f"MoorDyn-coupled: {T_END / t_md_3h:.1f}x real time (measured over {SHORT:.0f} s "
           f"and scaled to 3 h); quasi-static / MoorDyn cost ratio {t_md_3h / t_sim:.0f}x; "
           f"load average now {os.getloadavg()[0]:.1f}")
+    print(f"by this process's CPU time (no waiting for a core): quasi-static "
+          f"{T_END / CPU['quasi']:.0f}x, its sweep {T_END / CPU['sweep']:.0f}x, MoorDyn-"
+          f"coupled {SHORT / CPU['moordyn']:.1f}x real time")
     compare(quasi, dynamic)
 
 

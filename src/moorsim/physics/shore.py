@@ -32,17 +32,16 @@ def rotation(roll: float, pitch: float, yaw: float) -> np.ndarray:
                      [-sp, cp * sr, cp * cr]])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")  # inlined: a call passing five arrays cost
 def curve_tension(x: float, k: int, ckind, cx, ct, cn, cc) -> float:
     """Tension [N] of bank curve ``k`` at elongation ``x`` [m]: 0 for x <= 0 (slack),
     the polynomial, or the table linearly interpolated (its last segment extended)."""
     if x <= 0.0:
         return 0.0
     if ckind[k] == 0:
-        acc, p = 0.0, x
-        for c in cc[k]:
-            acc += c * p
-            p *= x
+        acc = 0.0
+        for d in range(cc.shape[1] - 1, -1, -1):  # Horner, no row view
+            acc = (acc + cc[k, d]) * x
         return acc
     n = cn[k]
     i = 1
