@@ -51,50 +51,63 @@ def curve_tension(x: float, k: int, ckind, cx, ct, cn, cc) -> float:
     return t0 + (t1 - t0) * (x - x0) / (x1 - x0)
 
 
+@numba.njit(cache=True, inline="always")
+def curve_slope(x: float, k: int, ckind, cx, ct, cn, cc) -> float:
+    """dT/dx [N/m] of bank curve ``k`` at elongation ``x`` [m] (0 for x <= 0; a table's
+    segment slope, its last segment extended)."""
+    if x <= 0.0:
+        return 0.0
+    if ckind[k] == 0:
+        acc = 0.0
+        for d in range(cc.shape[1] - 1, -1, -1):  # sum (d + 1) c_d x^d, Horner
+            acc = acc * x + (d + 1) * cc[k, d]
+        return acc
+    n = cn[k]
+    i = 1
+    while i < n - 1 and x > cx[k, i]:
+        i += 1
+    return (ct[k, i] - ct[k, i - 1]) / (cx[k, i] - cx[k, i - 1])
+
+
 @numba.njit(cache=True)
 def series_split(e: float, wire: int, tail: int, ckind, cx, ct, cn, cc):
     """(tension [N], wire elongation [m]) of one branch at total elongation ``e`` [m]:
     the wire alone (``tail`` < 0) or wire and tail in series, the split ``e = e_w + e_t``
-    with equal tensions by the Illinois method (regula falsi with the retained end's
-    value halved; both curves nondecreasing: one root, kept bracketed; a trial outside
-    the bracket is bisected) to a bracket of :data:`SERIES_TOL` e or an exact root.
-    A linear pair is solved by the first trial; a curved one in about ten, where
-    bisection took about fifty."""
+    with equal tensions: ``g(e_w) = T_w(e_w) - T_t(e - e_w)`` is nondecreasing (one
+    root), solved by Newton from the secant estimate ``e T_t(e) / (T_w(e) + T_t(e))``
+    within a bracket kept by the signs (a step leaving it, or a flat slope, bisects)
+    until a step or the bracket is below :data:`SERIES_TOL` e. A linear pair is exact
+    at the first trial; the jetty case's wire and convex tail take 2-3 steps (bisection
+    took about fifty)."""
     if e <= 0.0:
         return 0.0, e
     if tail < 0:
         return curve_tension(e, wire, ckind, cx, ct, cn, cc), e
     lo, hi = 0.0, e
-    glo = -curve_tension(e, tail, ckind, cx, ct, cn, cc)
-    ghi = curve_tension(e, wire, ckind, cx, ct, cn, cc)
-    side = 0
-    for _ in range(200):
-        mid = lo - glo * (hi - lo) / (ghi - glo) if ghi > glo else 0.5 * (lo + hi)
-        if not lo < mid < hi:
-            mid = 0.5 * (lo + hi)
-            if not lo < mid < hi:
-                break
+    tw, tt = curve_tension(e, wire, ckind, cx, ct, cn, cc), curve_tension(
+        e, tail, ckind, cx, ct, cn, cc)
+    mid = e * tt / (tw + tt) if tw + tt > 0.0 else 0.5 * e
+    for _ in range(100):
         g = (curve_tension(mid, wire, ckind, cx, ct, cn, cc)
              - curve_tension(e - mid, tail, ckind, cx, ct, cn, cc))
         if g > 0.0:
-            hi, ghi = mid, g
-            if side == 1:
-                glo *= 0.5
-            side = 1
+            hi = mid
         elif g < 0.0:
-            lo, glo = mid, g
-            if side == -1:
-                ghi *= 0.5
-            side = -1
+            lo = mid
         else:
-            lo = hi = mid
             break
-        if hi - lo <= SERIES_TOL * e:
+        slope = (curve_slope(mid, wire, ckind, cx, ct, cn, cc)
+                 + curve_slope(e - mid, tail, ckind, cx, ct, cn, cc))
+        nxt = mid - g / slope if slope > 0.0 else 0.5 * (lo + hi)
+        if not lo < nxt < hi:
+            nxt = 0.5 * (lo + hi)
+        done = abs(nxt - mid) <= SERIES_TOL * e or hi - lo <= SERIES_TOL * e
+        mid = nxt
+        if done:
             break
-    ew = 0.5 * (lo + hi)
-    tw = curve_tension(ew, wire, ckind, cx, ct, cn, cc)
-    tt = curve_tension(e - ew, tail, ckind, cx, ct, cn, cc)
-    return 0.5 * (tw + tt), ew
+    tw = curve_tension(mid, wire, ckind, cx, ct, cn, cc)
+    tt = curve_tension(e - mid, tail, ckind, cx, ct, cn, cc)
+    return 0.5 * (tw + tt), mid
 
 
 @numba.njit(cache=True, inline="always")
