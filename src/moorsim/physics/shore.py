@@ -32,17 +32,16 @@ def rotation(roll: float, pitch: float, yaw: float) -> np.ndarray:
                      [-sp, cp * sr, cp * cr]])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")  # inlined: a call passing five arrays cost
 def curve_tension(x: float, k: int, ckind, cx, ct, cn, cc) -> float:
     """Tension [N] of bank curve ``k`` at elongation ``x`` [m]: 0 for x <= 0 (slack),
     the polynomial, or the table linearly interpolated (its last segment extended)."""
     if x <= 0.0:
         return 0.0
     if ckind[k] == 0:
-        acc, p = 0.0, x
-        for c in cc[k]:
-            acc += c * p
-            p *= x
+        acc = 0.0
+        for d in range(cc.shape[1] - 1, -1, -1):  # Horner, no row view
+            acc = (acc + cc[k, d]) * x
         return acc
     n = cn[k]
     i = 1
@@ -52,31 +51,71 @@ def curve_tension(x: float, k: int, ckind, cx, ct, cn, cc) -> float:
     return t0 + (t1 - t0) * (x - x0) / (x1 - x0)
 
 
+@numba.njit(cache=True, inline="always")
+def curve_slope(x: float, k: int, ckind, cx, ct, cn, cc) -> float:
+    """dT/dx [N/m] of bank curve ``k`` at elongation ``x`` [m] (0 for x <= 0; a table's
+    segment slope, its last segment extended)."""
+    if x <= 0.0:
+        return 0.0
+    if ckind[k] == 0:
+        acc = 0.0
+        for d in range(cc.shape[1] - 1, -1, -1):  # sum (d + 1) c_d x^d, Horner
+            acc = acc * x + (d + 1) * cc[k, d]
+        return acc
+    n = cn[k]
+    i = 1
+    while i < n - 1 and x > cx[k, i]:
+        i += 1
+    return (ct[k, i] - ct[k, i - 1]) / (cx[k, i] - cx[k, i - 1])
+
+
 @numba.njit(cache=True)
 def series_split(e: float, wire: int, tail: int, ckind, cx, ct, cn, cc):
     """(tension [N], wire elongation [m]) of one branch at total elongation ``e`` [m]:
     the wire alone (``tail`` < 0) or wire and tail in series, the split ``e = e_w + e_t``
-    with equal tensions by bisection (both curves nondecreasing: one root), to a bracket
-    of :data:`SERIES_TOL` e."""
+    with equal tensions: ``g(e_w) = T_w(e_w) - T_t(e - e_w)`` is nondecreasing (one
+    root), solved by Newton from the secant estimate ``e T_t(e) / (T_w(e) + T_t(e))``
+    within a bracket kept by the signs (a step leaving it, or a flat slope, bisects)
+    until a step or the bracket is below :data:`SERIES_TOL` e. A linear pair is exact
+    at the first trial; the jetty case's wire and convex tail take 2-3 steps (bisection
+    took about fifty)."""
     if e <= 0.0:
         return 0.0, e
     if tail < 0:
         return curve_tension(e, wire, ckind, cx, ct, cn, cc), e
     lo, hi = 0.0, e
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
+    tw, tt = curve_tension(e, wire, ckind, cx, ct, cn, cc), curve_tension(
+        e, tail, ckind, cx, ct, cn, cc)
+    mid = e * tt / (tw + tt) if tw + tt > 0.0 else 0.5 * e
+    for _ in range(100):
         g = (curve_tension(mid, wire, ckind, cx, ct, cn, cc)
              - curve_tension(e - mid, tail, ckind, cx, ct, cn, cc))
         if g > 0.0:
             hi = mid
-        else:
+        elif g < 0.0:
             lo = mid
-        if hi - lo <= SERIES_TOL * e:
+        else:
             break
-    ew = 0.5 * (lo + hi)
-    tw = curve_tension(ew, wire, ckind, cx, ct, cn, cc)
-    tt = curve_tension(e - ew, tail, ckind, cx, ct, cn, cc)
-    return 0.5 * (tw + tt), ew
+        slope = (curve_slope(mid, wire, ckind, cx, ct, cn, cc)
+                 + curve_slope(e - mid, tail, ckind, cx, ct, cn, cc))
+        nxt = mid - g / slope if slope > 0.0 else 0.5 * (lo + hi)
+        if not lo < nxt < hi:
+            nxt = 0.5 * (lo + hi)
+        done = abs(nxt - mid) <= SERIES_TOL * e or hi - lo <= SERIES_TOL * e
+        mid = nxt
+        if done:
+            break
+    tw = curve_tension(mid, wire, ckind, cx, ct, cn, cc)
+    tt = curve_tension(e - mid, tail, ckind, cx, ct, cn, cc)
+    return 0.5 * (tw + tt), mid
+
+
+@numba.njit(cache=True, inline="always")
+def turn_into(rot: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
+    """``out = rot @ p`` for a (3, 3) ``rot`` and (3,) ``p``, written out (numba's ``@``
+    calls BLAS and allocates: microseconds on a 3-vector)."""
+    for a in range(3):
+        out[a] = rot[a, 0] * p[0] + rot[a, 1] * p[1] + rot[a, 2] * p[2]
 
 
 @numba.njit(cache=True)
@@ -96,8 +135,9 @@ def jetty_loads(pos, rot, chock, bollard, length, n_par, wire, tail, ckind, cx, 
     """Every jetty line's pull on the body at its chock (moving with the body's
     rotation ``rot``) along the chock-bollard line, added to ``out`` (6,) earth; each
     line's tension [N] (n branches) into ``tension``."""
+    arm = np.empty(3)
     for i in range(length.size):
-        arm = rot @ chock[i]
+        turn_into(rot, chock[i], arm)
         d0 = bollard[i, 0] - pos[0] - arm[0]
         d1 = bollard[i, 1] - pos[1] - arm[1]
         d2 = bollard[i, 2] - pos[2] - arm[2]
@@ -118,19 +158,20 @@ def fender_loads(pos, rot, vel, omega, contact, panel, normal, fcurve, mu, veps,
     on the contact's velocity in the panel plane (``vel`` the reference point's, ``omega``
     the body's angular velocity, earth axes); added to ``out`` (6,) earth. The normal
     force [N] into ``force``, the friction's dissipated power [W] (>= 0) into ``power``."""
+    arm, v, vt = np.empty(3), np.empty(3), np.empty(3)
     for i in range(fcurve.size):
-        arm = rot @ contact[i]
+        turn_into(rot, contact[i], arm)
         n = normal[i]
         delta = 0.0
         for a in range(3):
             delta += (panel[i, a] - pos[a] - arm[a]) * n[a]
         fn = curve_tension(delta, fcurve[i], ckind, cx, ct, cn, cc)
-        v = np.empty(3)
         v[0] = vel[0] + omega[1] * arm[2] - omega[2] * arm[1]
         v[1] = vel[1] + omega[2] * arm[0] - omega[0] * arm[2]
         v[2] = vel[2] + omega[0] * arm[1] - omega[1] * arm[0]
         vn = v[0] * n[0] + v[1] * n[1] + v[2] * n[2]
-        vt = v - vn * n
+        for a in range(3):
+            vt[a] = v[a] - vn * n[a]
         s = math.sqrt(vt[0] ** 2 + vt[1] ** 2 + vt[2] ** 2)
         ratio = s / veps[i]
         factor = math.tanh(ratio) / s if ratio > 1e-8 else 1.0 / veps[i]

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import hashlib
 import logging
 
 import numpy as np
@@ -99,6 +100,9 @@ class VesselSystem(BaseSystem):
         # multi-segment lines: the last solve's connector positions, to start the next
         self._warm_lines: dict[int, np.ndarray] = {}
         self._line_drag = False  # quasi-static line drag (:meth:`with_line_drag`)
+        self._held = np.zeros(6)  # a held earth load [N, N m]: MoorDyn's lines (bare)
+        self._dynamic = None  # the MoorDyn lines of the last run (line_dynamics)
+        self._shore_last = None  # (key, answer) of the last _shore_samples
         self._waves(case)
 
     def _waves(self, case: VesselCase) -> None:
@@ -243,6 +247,7 @@ class VesselSystem(BaseSystem):
         f[5] += pv["steady_mz"]
         if self.case.mooring is not None:
             f += self._lines6(pos) + self._trim
+        f += self._held
         return _to_body(f, psi)
 
     def _shore_earth(self, y: np.ndarray, speed: float, direction: float):
@@ -410,12 +415,101 @@ class VesselSystem(BaseSystem):
         """A compiled fixed-step sweep ``step(t0, y0, h, n) -> states (n, m)`` of this
         system for ``method``, or None where only the reference :meth:`rhs` covers the
         case (see :mod:`moorsim.system.vessel_kernel`)."""
+        if self.case.line_dynamics is not None:
+            return self._coupled_stepper(method)
         if method != "RK4" or not self._compiled_covers():
             return None
         model = self._compiled_model()
         if model is None:
             return None
         return lambda t0, y0, h, n: compiled_rk4(model, self.rhs, t0, y0, h, n)
+
+    def resumable(self) -> bool:
+        """False with MoorDyn's lines (their state is not saved in a checkpoint)."""
+        return self.case.line_dynamics is None
+
+    def check_run(self, method: str, checkpoint: bool) -> None:
+        """Refuse what a run with MoorDyn's lines cannot do (:mod:`moorsim.system.
+        moordyn_lines`): another integrator than RK4, the convolution, a checkpoint."""
+        if self.case.line_dynamics is None:
+            return
+        if method != "RK4" or self.case.radiation == "convolution":
+            raise CaseError(f"simulation.method: {method!r} with radiation "
+                            f"{self.case.radiation!r} is not allowed with "
+                            "mooring.line_dynamics: moordyn (MoorDyn is advanced once a "
+                            "step); allowed: RK4 with radiation state-space or none")
+        if checkpoint:
+            raise CaseError("checkpoint: a run with mooring.line_dynamics: moordyn cannot "
+                            "be checkpointed or resumed (MoorDyn's line state is not "
+                            "saved); allowed: run it without a checkpoint")
+
+    def _coupled_stepper(self, method: str):
+        """The RK4 stepper of the vessel coupled to MoorDyn's lines, a fresh MoorDyn
+        model for each run (:func:`moorsim.system.moordyn_lines.coupled_stepper`)."""
+        from ..lines.moordyn_input import moordyn_input
+        from .moordyn_lines import MoorDynLines, coupled_stepper
+
+        self.check_run(method, False)
+        case, pv = self.case, self.params()
+        db = case.body.database
+        spec = moordyn_input(case.mooring, case.shore, case.line_dynamics,
+                             self._water_depth(), float(db.attrs.get("rho", 1025.0)),
+                             float(db.attrs.get("g", 9.80665)))
+        self._dynamic = MoorDynLines(spec, (float(pv["current_speed"]),
+                                            float(pv["current_direction"])),
+                                     lambda y: self._static_tensions(spec, y))
+        return coupled_stepper(self._bare(), self._dynamic)
+
+    def result_attrs(self, p=None) -> dict:
+        """The base attributes and, with MoorDyn's lines after a run, the coupling, how
+        far MoorDyn's start was from the quasi-static lines (largest tension difference
+        over the largest tension) and what was linearised."""
+        out = super().result_attrs(p)
+        md = self._dynamic
+        if self.case.line_dynamics is None or md is None:
+            return out
+        out.update(line_dynamics="moordyn", moordyn_coupling="explicit, staggered, once "
+                   "per RK4 step (first order; moorsim.system.moordyn_lines)",
+                   moordyn_start_difference=md.start_difference,
+                   moordyn_notes="; ".join(md.spec.notes))
+        return out
+
+    def _static_tensions(self, spec, y: np.ndarray) -> np.ndarray:
+        """The quasi-static tension [N] of each of MoorDyn's coupled points at state
+        ``y`` (its catenary's fairlead tension or its jetty line's tension)."""
+        out = self.outputs(np.asarray(y, float)[:, None])
+        ten = np.zeros(len(spec.points))
+        if spec.catenary_point:
+            ten[list(spec.catenary_point)] = out["fairlead_tension"].values[:, 0]
+        if spec.jetty_point:
+            ten[list(spec.jetty_point)] = out["jetty_tension"].values[:, 0]
+        return ten
+
+    def _water_depth(self) -> float:
+        """The lines' water depth [m] (the database's where there are no catenaries;
+        1000 m for deep water)."""
+        if self.case.mooring is not None:
+            return float(self.case.mooring.depth)
+        db = self.case.body.database
+        depth = float(db.coords["water_depth"]) if "water_depth" in db.coords else \
+            float(db.attrs.get("water_depth", np.inf))
+        return depth if np.isfinite(depth) else 1000.0
+
+    def _bare(self) -> VesselSystem:
+        """This system without the lines MoorDyn carries (catenaries and jetty lines;
+        fenders stay), the ballast trim of the moored case kept."""
+        from ..model.shore import ShoreMooring
+
+        new = copy.copy(self)
+        sh = self.case.shore
+        fenders = ShoreMooring((), sh.fenders) if sh is not None and sh.fenders else None
+        new.case = dataclasses.replace(self.case, mooring=None, shore=fenders,
+                                       line_dynamics=None)
+        new._shore_geo = geometry(fenders.arrays()) if fenders is not None else None
+        new._held = np.zeros(6)
+        new._shore_last = None
+        new._line_drag = False  # MoorDyn's lines carry their own drag
+        return new
 
     def _compiled_covers(self) -> bool:
         case = self.case
@@ -478,7 +572,9 @@ class VesselSystem(BaseSystem):
                                   self._xc if n else empty3.astype(complex),
                                   self._dc if self._dc is not None else empty3),
             current_speed=float(pv["current_speed"]),
-            current_direction=float(pv["current_direction"]))
+            current_direction=float(pv["current_direction"]),
+            scratch=np.zeros((6, 6)),
+            sh_scratch=np.zeros((3, max(sh[2].size, sh[9].size, 1))))
 
     def _friction_energy(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
         """The fenders' friction energy along a run [J]: the dissipated power at the
@@ -539,17 +635,23 @@ class VesselSystem(BaseSystem):
 
     def _shore_samples(self, y: np.ndarray, p=None):
         """Jetty line tensions (nj, ...) and fender forces and friction power (nf, ...)
-        at the states ``y`` (n, ...) [N, N, W]."""
+        at the states ``y`` (n, ...) [N, N, W]; the last answer is kept (a run's outputs
+        and its friction energy ask for the same record: one pass, not two)."""
         pv = self.params(p)
         flat = np.ascontiguousarray(y[:12].reshape(12, -1))
+        current = (float(pv["current_speed"]), float(pv["current_direction"]))
+        key = (hashlib.blake2b(flat.tobytes(), digest_size=16).digest(), current, y.shape)
+        if self._shore_last is not None and self._shore_last[0] == key:
+            return self._shore_last[1]
         nj, nf = self._shore_geo[2].size, self._shore_geo[9].size
         ten, fn, pw = (np.empty((nj, flat.shape[1])), np.empty((nf, flat.shape[1])),
                        np.empty((nf, flat.shape[1])))
-        shore_samples(flat, float(pv["current_speed"]), float(pv["current_direction"]),
-                      *self._shore_geo, ten, fn, pw)
+        shore_samples(flat, *current, *self._shore_geo, ten, fn, pw)
         tail = y.shape[1:]
-        return (ten.reshape((nj,) + tail), fn.reshape((nf,) + tail),
-                pw.reshape((nf,) + tail))
+        out = (ten.reshape((nj,) + tail), fn.reshape((nf,) + tail),
+               pw.reshape((nf,) + tail))
+        self._shore_last = (key, out)
+        return out
 
     def _shore_outputs(self, y: np.ndarray, p=None) -> dict[str, Output]:
         """Each jetty line's tension and utilisation (dim ``jetty_line``), each fender's
@@ -620,10 +722,43 @@ class VesselSystem(BaseSystem):
         new._warm_lines = {}  # the line indices have changed
         return new
 
+    def _dynamic_outputs(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
+        """With MoorDyn's lines, after a run: the dynamic tensions at the times ``t``
+        [s] (``fairlead_tension``, ``jetty_tension`` and their utilisations, replacing
+        the quasi-static ones) and the quasi-static ones at the same states beside them
+        (``fairlead_tension_quasi_static``, ``jetty_tension_quasi_static``)."""
+        md = self._dynamic
+        if md is None or not md.times or self.case.line_dynamics is None:
+            return {}
+        ten = md.tensions_at(t)
+        static = self.outputs(y.T)
+        out = {}
+        for name, idx, util in (("fairlead_tension", md.spec.catenary_point,
+                                 "line_utilisation"),
+                                ("jetty_tension", md.spec.jetty_point,
+                                 "jetty_utilisation")):
+            if not idx:
+                continue
+            qs = static[name]
+            dyn = ten[list(idx)]
+            out[name] = qs._replace(values=dyn, long_name=qs.long_name + " (MoorDyn)")
+            out[f"{name}_quasi_static"] = qs._replace(
+                long_name=qs.long_name + " (quasi-static, at the same states)")
+            mbl = (self._mbl_all if name == "fairlead_tension"
+                   else self.case.shore.arrays()["mbl"])
+            out[util] = static[util]._replace(values=dyn / mbl[:, None])
+        if "fairlead_tension" in out:
+            dyn = out["fairlead_tension"].values
+            out["tension"] = static["tension"]._replace(values=dyn.max(axis=0))
+            out["utilisation"] = static["utilisation"]._replace(
+                values=out["line_utilisation"].values.max(axis=0))
+        return out
+
     def time_outputs(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
         """Wave elevation along a run: at the body (its earth position) and at the case's
         fixed point (if given) [m]."""
         out = self._friction_energy(t, y)
+        out.update(self._dynamic_outputs(np.asarray(t, float), np.asarray(y, float)))
         w = self.case.waves
         if w is None:
             return out
