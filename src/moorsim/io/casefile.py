@@ -39,7 +39,7 @@ from ..model import (
     parse_key,
 )
 from ..model.hull import HullInertia
-from .schema import CaseSpec, ExpansionSpec, ManoeuvringSpec
+from .schema import CaseSpec, ExpansionSpec, ManoeuvringSpec, failures_of
 
 BUNDLED_PACKAGE = "moorsim.cases"
 
@@ -434,6 +434,7 @@ def to_model(spec: CaseSpec) -> SPMCase:
                                                                  c.direction_rad)),
         terminal=Terminal(spec.terminal.x_m, spec.terminal.y_m), wind=wind, drift=drift,
         water_density_kgpm3=rho, description=spec.description,
+        failures=failures_of(spec.failures),
         simulation=SimulationSettings(sim.t_end_s, initial_condition(sim.initial),
                                       sim.tension_limit_N, sim.rtol, sim.output_step_s),
     )

@@ -18,6 +18,7 @@ from ..model.moored import MooredCase
 from ..physics.hull_damping import LinearDamping
 from .casefile import _format_error
 from .mooring_schema import LineTypeSpec, MooringCaseSpec
+from .schema import failures_of
 
 
 def _line_type(name: str, spec: LineTypeSpec) -> LineType:
@@ -79,7 +80,7 @@ def to_mooring(spec: MooringCaseSpec) -> MooredCase:
                                 hull.damping_yaw_Nmsprad)
     return MooredCase(spec.name, hull, system, damping, steady_load=_steady(spec),
                       description=spec.description, spec=spec,
-                      hydrostatics=_hydrostatics(spec))
+                      hydrostatics=_hydrostatics(spec), failures=failures_of(spec.failures))
 
 
 def _hydrostatics(spec: MooringCaseSpec):

@@ -10,6 +10,7 @@ from .schema import (
     Coordinate,
     Degrees,
     Depth,
+    FailureSpec,
     Friction,
     Gravity,
     LineLength,
@@ -18,6 +19,8 @@ from .schema import (
     Positive,
     Strict,
     WaterDensity,
+    check_failures,
+    failures_field,
 )
 
 Point = Annotated[list[Coordinate], Field(min_length=3, max_length=3)]
@@ -157,6 +160,7 @@ class MooringCaseSpec(Strict):
     loads: SteadyLoadSpec | list[SteadyLoadSpec] = Field(
         default_factory=SteadyLoadSpec,
         description="steady load(s) for the static equilibrium, summed")
+    failures: list[FailureSpec] = failures_field()
 
     @model_validator(mode="after")
     def _types(self) -> MooringCaseSpec:
@@ -165,4 +169,5 @@ class MooringCaseSpec(Strict):
                 if t not in self.line_types:
                     raise ValueError(f"line {ln.name!r}: type {t!r} is not in line_types "
                                      f"({', '.join(self.line_types)})")
+        check_failures(self.failures, [ln.name for ln in self.lines])
         return self

@@ -7,6 +7,8 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from ..model.case import Failure
+
 # Bounds of case-file numbers (``moorsim cases --fields`` shows each field's). Every number
 # is finite (NaN and inf are refused, except where a field documents inf) and of magnitude
 # at most MAX; the physical quantities have tighter physical bounds.
@@ -73,14 +75,31 @@ class FailureSpec(Strict):
         return self
 
 
+def failures_field(what: str = "lines"):
+    """The ``failures`` field of a case kind whose components are ``what``."""
+    return Field(default_factory=list,
+                 description=f"{what} that break during a simulation (at a time [s], at "
+                             "their MBL or at a tension [N])")
+
+
 def check_failures(failures: list[FailureSpec], names: list[str]) -> None:
-    """Every failure names one of the case's components ``names``; ValueError (one
-    line) otherwise."""
+    """Every failure names one of the case's components ``names``, and one only;
+    ValueError (one line) otherwise."""
     for i, f in enumerate(failures):
         if f.line not in names:
             allowed = ", ".join(names) if names else "none: the case has no lines"
             raise ValueError(f"failures[{i}].line: {f.line!r} is not a line of the case; "
                              f"allowed: {allowed}")
+        if names.count(f.line) > 1:
+            raise ValueError(f"failures[{i}].line: {f.line!r} names {names.count(f.line)} "
+                             "components (a catenary and a jetty line?); allowed: a name "
+                             "that is unique among the case's lines")
+
+
+def failures_of(specs: list[FailureSpec]) -> tuple[Failure, ...]:
+    """The frozen failures of a case's ``failures`` list."""
+    return tuple(Failure(f.line, at_s=f.at_s, tension_N=f.tension_N, mbl=f.when == "mbl")
+                 for f in specs)
 
 
 class AddedMassSpec(Strict):
@@ -293,3 +312,9 @@ class CaseSpec(Strict):
     wind: WindSpec | None = None
     drift: DriftSpec | None = None
     simulation: SimulationSpec = Field(default_factory=SimulationSpec)
+    failures: list[FailureSpec] = failures_field("the hawser (line: hawser)")
+
+    @model_validator(mode="after")
+    def _failures(self) -> CaseSpec:
+        check_failures(self.failures, ["hawser"])
+        return self

@@ -21,6 +21,7 @@ from ..physics.current_loads import LeiteCurrentModel
 from ..physics.current_models import CrossFlowStripModel, DerivativeCurrentModel
 from .casefile import _format_error
 from .mooring_case import _line_type
+from .schema import failures_of
 from .turret_schema import TurretCaseSpec
 
 
@@ -123,4 +124,5 @@ def to_turret(spec: TurretCaseSpec) -> MooredCase:
                       math.radians(spec.current.direction_deg), _wind(spec),
                       0.0 if wind is None else wind.speed_mps,
                       math.radians(180.0 if wind is None else wind.direction_deg),
-                      line_drag=legs.drag, description=spec.description, spec=spec)
+                      line_drag=legs.drag, description=spec.description, spec=spec,
+                      failures=failures_of(spec.failures))

@@ -16,6 +16,7 @@ from .schema import (
     CurrentMps,
     Degrees,
     Depth,
+    FailureSpec,
     Fraction,
     Gravity,
     HullLength,
@@ -29,6 +30,8 @@ from .schema import (
     WaterDensity,
     WindMps,
     _one_of,
+    check_failures,
+    failures_field,
 )
 
 
@@ -185,6 +188,13 @@ class TurretCaseSpec(Strict):
     wind: TurretWindSpec | None = Field(None, description="steady wind (optional)")
     turret: TurretSpec = Field(description="the turret")
     legs: LegsSpec = Field(description="the mooring legs")
+    failures: list[FailureSpec] = failures_field("legs (leg1, leg2, ...)")
+
+    def component_names(self) -> list[str]:
+        """The legs' names (leg1, leg2, ...: as :func:`moorsim.lines.legs.spread_legs`
+        names them)."""
+        n = len(self.legs.angles_deg) if self.legs.angles_deg else self.legs.count
+        return [f"leg{i + 1}" for i in range(n)]
 
     @model_validator(mode="after")
     def _geometry(self) -> TurretCaseSpec:
@@ -200,4 +210,5 @@ class TurretCaseSpec(Strict):
         if length <= self.depth_m:
             raise ValueError(f"leg length {length:g} m must exceed the depth "
                              f"{self.depth_m:g} m (a catenary leg reaching the seabed)")
+        check_failures(self.failures, self.component_names())
         return self

@@ -18,12 +18,13 @@ from ..errors import CaseError
 from ..hydro.database import read_database
 from ..hydro.panel import cached
 from ..hydro.pipeline import derive
-from ..model.case import Failure, InitialCondition, SimulationSettings
+from ..model.case import InitialCondition, SimulationSettings
 from ..model.floating import FloatingBody, VesselCase
 from ..model.shore import Fender, JettyLine, LoadCurve, ShoreMooring, shore_arrays
 from ..physics import waves as wv
 from ..physics.shore import branch_tension, unstretched_length
 from .casefile import _angle, _speed
+from .schema import failures_of
 from .vessel_schema import DOF_NAMES, VesselCaseSpec
 
 DERIVED_FORMAT = 2  # bump when derive() gives other results for the same inputs
@@ -313,9 +314,3 @@ def to_vessel(spec: VesselCaseSpec, source: str) -> VesselCase:
                       gusts=gust,
                       length_m=spec.body.length_m, wave_point_m=point, simulation=settings,
                       method=sim.method, spec=spec, failures=failures_of(spec.failures))
-
-
-def failures_of(specs) -> tuple[Failure, ...]:
-    """The frozen failures of a case's ``failures`` list."""
-    return tuple(Failure(f.line, at_s=f.at_s, tension_N=f.tension_N, mbl=f.when == "mbl")
-                 for f in specs)

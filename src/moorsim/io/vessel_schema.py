@@ -19,6 +19,7 @@ from .schema import (
     Positive,
     Strict,
     check_failures,
+    failures_field,
 )
 from .turret_schema import CurrentModelSpec, TurretWindSpec
 
@@ -399,13 +400,14 @@ class VesselCaseSpec(Strict):
                                    "or none (A_inf only, no radiation damping: "
                                    "verification)")
     simulation: VesselSimulationSpec = Field(default_factory=VesselSimulationSpec)
-    failures: list[FailureSpec] = Field(
-        default_factory=list, description="lines that break during a simulation (at a "
-                                          "time [s], at their MBL or at a tension [N])")
+    failures: list[FailureSpec] = failures_field(
+        "lines (catenary or jetty lines; fenders do not fail)")
 
     def component_names(self) -> list[str]:
-        """Names of the mooring components a failure may name (the lines)."""
-        return [ln.name for ln in self.mooring.lines]
+        """Names of the mooring components a failure may name (the catenary and the
+        jetty lines; fenders do not fail)."""
+        return [ln.name for ln in self.mooring.lines] + [
+            ln.name for ln in self.mooring.jetty_lines]
 
     @model_validator(mode="after")
     def _failures(self) -> VesselCaseSpec:

@@ -92,6 +92,7 @@ class SPMCase:
     water_density_kgpm3: float = 1025.0
     simulation: SimulationSettings = field(default_factory=SimulationSettings)
     description: str = ""
+    failures: tuple[Failure, ...] = ()  # the hawser ("hawser") breaking in a simulation
 
     def with_current(self, speed_mps: float | None = None,
                      direction_rad: float | None = None) -> SPMCase:

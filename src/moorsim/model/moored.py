@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .case import InitialCondition, SimulationSettings
+from .case import Failure, InitialCondition, SimulationSettings
 from .hull import HullInertia
 from .lines import MooringSystem
 
@@ -22,7 +22,8 @@ class MooredCase:
     or :class:`moorsim.physics.hull_damping.LinearDamping`). ``wind_model`` has
     ``loads(speed, direction, heading)``. ``steady_load`` is (Fx, Fy) [N] in earth axes
     and Mz [N m] about the CG. ``hull`` is None for a case that only has statics;
-    ``hydrostatics`` the 6x6 linear restoring matrix [N/m, N m/rad] for 6-DOF statics.
+    ``hydrostatics`` the 6x6 linear restoring matrix [N/m, N m/rad] for 6-DOF statics;
+    ``failures`` the lines that break in a simulation.
     """
 
     name: str
@@ -40,6 +41,7 @@ class MooredCase:
     simulation: SimulationSettings = field(default_factory=lambda: SimulationSettings(
         initial=InitialCondition(from_equilibrium=1)))
     hydrostatics: np.ndarray | None = field(default=None, compare=False)
+    failures: tuple[Failure, ...] = ()
     spec: object | None = field(default=None, compare=False, repr=False)
 
     @property

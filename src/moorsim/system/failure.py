@@ -13,6 +13,7 @@ lines, fenders) builds its failures with :func:`failure_events`.
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Callable, Iterable
 from typing import Any
 
@@ -69,3 +70,22 @@ def _failure_event(f: Failure, tension, mbl, without):
         return without(name), {"component": name, "reason": reason}
 
     return switch_event(f"break_{name}", overload, switch_tension)
+
+
+def over_all(names_all: tuple[str, ...], names_now, values: np.ndarray) -> np.ndarray:
+    """``values`` (n_now, ...) of the intact components ``names_now`` spread over every
+    component ``names_all`` (n_all, ...), 0 for the broken ones (a broken line carries no
+    load)."""
+    values = np.asarray(values, float)
+    out = np.zeros((len(names_all),) + values.shape[1:])
+    out[[names_all.index(str(n)) for n in names_now]] = values
+    return out
+
+
+def broken_copy(system: Any, name: str) -> Any:
+    """A shallow copy of ``system`` with ``name`` added to its ``_broken`` components and
+    no memo of the intact system's Jacobians; the caller then removes the part."""
+    new = copy.copy(system)
+    new.__dict__.pop("_jacobians", None)
+    new._broken = (*getattr(system, "_broken", ()), name)
+    return new

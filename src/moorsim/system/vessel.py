@@ -21,7 +21,6 @@ the small-angle coupling is neglected. Details and assumptions: docs/wave-time-d
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 import logging
 
@@ -41,12 +40,12 @@ from ..hydro.transfer import (
 from ..lines.loads6_kernel import loads6
 from ..lines.statics6 import fairlead_tensions6, mooring_load6
 from ..model.floating import VesselCase
-from ..model.shore import shore_arrays
+from ..model.shore import ShoreMooring, shore_arrays
 from ..numerics.jacobian import central_jacobian
 from ..physics.shore import GEOMETRY, friction_energy, geometry, shore_loads, shore_samples
 from ..physics.wave_loads import drift, drift_damping, excitation, qtf_drift
 from .base import BaseSystem, Guess, Output
-from .failure import failure_events
+from .failure import broken_copy, failure_events, over_all
 from .vessel_kernel import (
     DRIFT_MODES,
     Model,
@@ -94,6 +93,11 @@ class VesselSystem(BaseSystem):
                            tuple(str(n) for n in case.mooring.arrays()["names"]))
         self._mbl_all = (np.zeros(0) if case.mooring is None else
                          case.mooring.arrays()["mbl"].copy())  # [N], in _lines_all order
+        sh = case.shore
+        self._jetty_all = tuple(ln.name for ln in sh.lines) if sh is not None else ()
+        self._jetty_roles = tuple(ln.role for ln in sh.lines) if sh is not None else ()
+        self._jetty_mbl_all = (sh.arrays()["mbl"].copy() if sh is not None
+                               else np.zeros(0))  # [N], in _jetty_all order
         self._broken: tuple[str, ...] = ()  # lines broken in a simulation (failures)
         self._waves(case)
 
@@ -524,10 +528,9 @@ class VesselSystem(BaseSystem):
         ms = self.case.mooring
         if ms is None:
             return out
-        ten = np.zeros((len(self._lines_all),) + y.shape[1:])
-        intact = [self._lines_all.index(str(n)) for n in ms.arrays()["names"]]
-        ten[intact] = fairlead_tensions6(ms, y[:6].reshape(6, -1)).reshape(
-            (len(intact),) + y.shape[1:])
+        names = ms.arrays()["names"]
+        ten = over_all(self._lines_all, names, fairlead_tensions6(
+            ms, y[:6].reshape(6, -1)).reshape((len(names),) + y.shape[1:]))
         util = ten / self._mbl_all.reshape((-1,) + (1,) * (ten.ndim - 1))
         out.update(fairlead_tension=Output(ten, "N", "fairlead tension of each line", "line"),
                    line_utilisation=Output(util, "1", "fairlead tension / MBL of each "
@@ -552,12 +555,13 @@ class VesselSystem(BaseSystem):
                 pw.reshape((nf,) + tail))
 
     def _shore_outputs(self, y: np.ndarray, p=None) -> dict[str, Output]:
-        """Each jetty line's tension and utilisation (dim ``jetty_line``), each fender's
-        normal force and friction power (dim ``fender``)."""
+        """Each jetty line's tension and utilisation (dim ``jetty_line``; 0 for a broken
+        line), each fender's normal force and friction power (dim ``fender``)."""
         ten, fn, pw = self._shore_samples(y, p)
         out = {}
-        if ten.shape[0]:
-            mbl = self.case.shore.arrays()["mbl"].reshape((-1,) + (1,) * (ten.ndim - 1))
+        if self._jetty_all:
+            ten = over_all(self._jetty_all, [ln.name for ln in self.case.shore.lines], ten)
+            mbl = self._jetty_mbl_all.reshape((-1,) + (1,) * (ten.ndim - 1))
             out.update(jetty_tension=Output(ten, "N", "tension of each jetty line",
                                             "jetty_line"),
                        jetty_utilisation=Output(ten / mbl, "1", "jetty line tension / "
@@ -576,9 +580,9 @@ class VesselSystem(BaseSystem):
         fenders'."""
         sh = self.case.shore
         out = {"line": list(self._lines_all)} if self.case.mooring is not None else {}
-        if sh is not None and sh.lines:
-            out["jetty_line"] = [ln.name for ln in sh.lines]
-            out["jetty_line_role"] = ("jetty_line", [ln.role for ln in sh.lines])
+        if self._jetty_all:
+            out["jetty_line"] = list(self._jetty_all)
+            out["jetty_line_role"] = ("jetty_line", list(self._jetty_roles))
         if sh is not None and sh.fenders:
             out["fender"] = [f.name for f in sh.fenders]
         return out
@@ -586,27 +590,43 @@ class VesselSystem(BaseSystem):
     # -- line failures ------------------------------------------------------------------
     def events(self, p=None, **options) -> list:
         """The case's line failures still to come (switch events of
-        :mod:`moorsim.system.failure`: ``break_<line>``)."""
+        :mod:`moorsim.system.failure`: ``break_<line>``, catenary or jetty lines)."""
         return failure_events(self.case.failures, self._broken, self.line_tension,
                               self.line_mbl, self.without_line)
 
     def line_tension(self, name: str, y: np.ndarray) -> float:
-        """Fairlead tension [N] of the intact line ``name`` at state ``y``."""
+        """Tension [N] of the intact line ``name`` at state ``y``: a catenary's at its
+        fairlead, a jetty line's (n branches) at its chock."""
+        y = np.asarray(y, float)
+        if name in self._jetty_all:
+            k = [ln.name for ln in self.case.shore.lines].index(name)
+            pv = self.params()
+            return float(self._shore_earth(y, pv["current_speed"],
+                                           pv["current_direction"])[1][k])
         ms = self.case.mooring
         k = [str(n) for n in ms.arrays()["names"]].index(name)
-        return float(fairlead_tensions6(ms, np.asarray(y, float)[:6].reshape(6, 1))[k, 0])
+        return float(fairlead_tensions6(ms, y[:6].reshape(6, 1))[k, 0])
 
     def line_mbl(self, name: str) -> float:
-        """Minimum breaking load [N] of line ``name``."""
+        """Minimum breaking load [N] of line ``name`` (a jetty line's: n x a branch's)."""
+        if name in self._jetty_all:
+            return float(self._jetty_mbl_all[self._jetty_all.index(name)])
         return float(self._mbl_all[self._lines_all.index(name)])
 
     def without_line(self, name: str) -> VesselSystem:
-        """This system after line ``name`` broke: its mooring without the line (the
-        compiled sweep too), the ballast trim of the intact mooring kept, outputs still
-        over every line (the broken one's tension 0)."""
-        new = copy.copy(self)
+        """This system after line ``name`` broke: its mooring (catenaries, or jetty lines
+        and fenders) without the line, the compiled sweep too (it is built from the
+        case), the ballast trim of the intact mooring kept, outputs still over every
+        line (the broken one's tension 0)."""
+        new = broken_copy(self, name)
+        if name in self._jetty_all:
+            sh = self.case.shore
+            shore = ShoreMooring(tuple(ln for ln in sh.lines if ln.name != name),
+                                 sh.fenders)
+            new.case = dataclasses.replace(self.case, shore=shore)
+            new._shore_geo = geometry(shore.arrays())
+            return new
         new.case = dataclasses.replace(self.case, mooring=self.case.mooring.without([name]))
-        new._broken = (*self._broken, name)
         return new
 
     def time_outputs(self, t: np.ndarray, y: np.ndarray) -> dict[str, Output]:
