@@ -317,4 +317,9 @@ class CaseSpec(Strict):
     @model_validator(mode="after")
     def _failures(self) -> CaseSpec:
         check_failures(self.failures, ["hawser"])
+        for i, f in enumerate(self.failures):
+            if f.when == "mbl" and self.hawser.breaking_strength_N is None:
+                raise ValueError(f"failures[{i}].when: 'mbl' but the hawser has no "
+                                 "breaking_strength_N; allowed: at_s or tension_N, or give "
+                                 "hawser.breaking_strength_N")
         return self

@@ -18,6 +18,7 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "line_length_L": ("1", "hawser length over vessel length"),
     "tension_nd": ("1", "tension over rho/2 L^2 Uc^2"),
     "strain": ("1", "hawser strain of the working length"),
+    "utilisation": ("1", "hawser tension / breaking strength"),
 }
 
 

@@ -33,6 +33,7 @@ from ..lines.system import line_loads, line_totals
 from ..model.moored import MooredCase
 from ..numerics.jacobian import central_jacobian
 from .base import BaseSystem, Guess, Output
+from .failure import broken_copy, failure_events, over_all
 
 
 class MooredSystem(BaseSystem):
@@ -56,6 +57,9 @@ class MooredSystem(BaseSystem):
         self.param_names, self.p0 = tuple(names), np.array(values, float)
         self.length_m = case.length_m
         self._fast = {}
+        self._lines_all = tuple(str(n) for n in ms.arrays()["names"])
+        self._mbl_all = ms.arrays()["mbl"].copy()  # [N], in _lines_all order
+        self._broken: tuple[str, ...] = ()  # lines broken in a simulation (failures)
         if case.hull is not None:
             self._m = case.hull.mass_kg
             self._minv = np.linalg.inv(case.hull.mass())
@@ -275,25 +279,53 @@ class MooredSystem(BaseSystem):
         return classify_equilibria(self, states, p)[0]
 
     def outputs(self, y, p=None) -> dict[str, Output]:
-        """Fairlead tension of every line [N] (dim ``line``), the largest and its
-        utilisation, and the positions over the hull length."""
+        """Fairlead tension of every line [N] (dim ``line``; 0 for a broken line), its
+        utilisation (tension / MBL), the largest of each, and the positions over the
+        hull length."""
         y = np.real(np.asarray(y, float))
         flat = y.reshape(y.shape[0], -1)
-        a = self.case.mooring.arrays()
         pv = self.params(p)
         ten = np.array([self._lines(flat[:, k], pv).catenary.fairlead_tension
                         for k in range(flat.shape[1])]).T
-        ten = ten.reshape((ten.shape[0],) + y.shape[1:])
-        util = np.max(ten / a["mbl"].reshape((-1,) + (1,) * (ten.ndim - 1)), axis=0)
+        ten = over_all(self._lines_all, self.case.mooring.arrays()["names"],
+                       ten.reshape((ten.shape[0],) + y.shape[1:]))
+        util = ten / self._mbl_all.reshape((-1,) + (1,) * (ten.ndim - 1))
         return {"fairlead_tension": Output(ten, "N", "fairlead tension of each line", "line"),
+                "line_utilisation": Output(util, "1", "fairlead tension / MBL of each "
+                                                      "line", "line"),
                 "tension": Output(ten.max(axis=0), "N", "largest fairlead tension"),
-                "utilisation": Output(util, "1", "largest fairlead tension / MBL"),
+                "utilisation": Output(util.max(axis=0), "1",
+                                      "largest fairlead tension / MBL"),
                 "x_L": Output(y[0] / self.length_m, "1", "x over the length scale"),
                 "y_L": Output(y[1] / self.length_m, "1", "y over the length scale")}
 
     def output_coords(self) -> dict[str, list[str]]:
-        """Coordinates of the outputs' extra dimensions."""
-        return {"line": [str(n) for n in self.case.mooring.arrays()["names"]]}
+        """The lines' names (the ``line`` dimension of the tensions; broken ones too)."""
+        return {"line": list(self._lines_all)}
+
+    # -- line failures ------------------------------------------------------------------
+    def events(self, p=None, **options) -> list:
+        """The case's line failures still to come (switch events of
+        :mod:`moorsim.system.failure`: ``break_<line>``)."""
+        return failure_events(self.case.failures, self._broken, self.line_tension,
+                              self.line_mbl, self.without_line)
+
+    def line_tension(self, name: str, y: np.ndarray) -> float:
+        """Fairlead tension [N] of the intact line ``name`` at state ``y``."""
+        k = [str(n) for n in self.case.mooring.arrays()["names"]].index(name)
+        loads = self._lines(np.asarray(y, float), self.params())
+        return float(loads.catenary.fairlead_tension[k])
+
+    def line_mbl(self, name: str) -> float:
+        """Minimum breaking load [N] of line ``name``."""
+        return float(self._mbl_all[self._lines_all.index(name)])
+
+    def without_line(self, name: str) -> MooredSystem:
+        """This system after line ``name`` broke: its mooring without the line, outputs
+        still over every line (the broken one's tension 0)."""
+        new = broken_copy(self, name)
+        new.case = dataclasses.replace(self.case, mooring=self.case.mooring.without([name]))
+        return new
 
     def result_attrs(self, p=None) -> dict:
         """Scales of the nondimensional results."""

@@ -31,6 +31,9 @@ from ..physics.loads import drift_load, wind_load
 from ..physics.manoeuvring import hydrodynamic_forces, mass_matrix
 from ..results.names import VARIABLES
 from .base import BaseSystem, Guess, Output
+from .failure import broken_copy, failure_events
+
+HAWSER = "hawser"  # the component name of the hawser (``failures: - {line: hawser}``)
 
 
 @dataclass(frozen=True)
@@ -62,6 +65,8 @@ class SPMSystem(BaseSystem):
         self._rf = np.array([vessel.fairlead_x_m, vessel.fairlead_y_m])
         self._terminal = np.array([case.terminal.x_m, case.terminal.y_m])
         self.param_names, self.p0 = self._parameters()
+        self._broken: tuple[str, ...] = ()  # ("hawser",) once it broke in a simulation
+        self._hawser_on = 1.0  # 0 after the hawser broke: it carries no load
 
     # -- parameters -------------------------------------------------------------------
     def _parameters(self) -> tuple[tuple[str, ...], np.ndarray]:
@@ -101,7 +106,8 @@ class SPMSystem(BaseSystem):
         fx, fy = self.fairlead_position(y)
         dx, dy = self._terminal[0] - fx, self._terminal[1] - fy
         length = np.sqrt(dx * dx + dy * dy)
-        ten = hawser_law.tension(self.case.hawser, length, pv["working_length"])
+        ten = self._hawser_on * hawser_law.tension(self.case.hawser, length,
+                                                   pv["working_length"])
         gamma = np.arctan2(np.real(dy), np.real(dx))
         return LineState(length, ten, gamma, np.angle(np.exp(1j * (gamma - np.real(y[2])))))
 
@@ -109,7 +115,8 @@ class SPMSystem(BaseSystem):
         fx, fy = self.fairlead_position(y)
         dx, dy = self._terminal[0] - fx, self._terminal[1] - fy
         length = np.sqrt(dx * dx + dy * dy)
-        ten = hawser_law.tension(self.case.hawser, length, pv["working_length"])
+        ten = self._hawser_on * hawser_law.tension(self.case.hawser, length,
+                                                   pv["working_length"])
         ex, ey = ten * dx / length, ten * dy / length
         c, s = np.cos(y[2]), np.sin(y[2])
         bx, by = c * ex + s * ey, -s * ex + c * ey
@@ -236,7 +243,9 @@ class SPMSystem(BaseSystem):
         line = self.line(y, p)
         big_l = self.length_m
         tscale = 0.5 * self.case.water_density_kgpm3 * big_l**2 * pv["current_speed"] ** 2
-        return {name: Output(values, *VARIABLES[name]) for name, values in (
+        sb = hawser_law.breaking_strength(self.case.hawser)
+        util = () if sb is None else (("utilisation", line.tension_N / sb),)
+        return {name: Output(values, *VARIABLES[name]) for name, values in (*util,
             ("line_length", line.length_m), ("tension", line.tension_N),
             ("line_angle", line.gamma_rad), ("line_angle_body", line.omega_rad),
             ("strain", line.length_m / pv["working_length"] - 1.0),
@@ -245,7 +254,13 @@ class SPMSystem(BaseSystem):
 
     def events(self, p=None, tension_limit_N: float | None = None, **options) -> list:
         """Slack hawser and (given here, in the case, or as the hawser's breaking
-        strength) the tension limit [N]."""
+        strength) the tension limit [N]; the case's hawser failure still to come (a
+        switch event ``break_hawser`` of :mod:`moorsim.system.failure`). None of them
+        after the hawser broke."""
+        if self._broken:
+            return []
+        fail = failure_events(self.case.failures, self._broken, self.hawser_tension,
+                              self.hawser_mbl, self.without_line)
         lw = self.params(p)["working_length"]
         sim = self.case.simulation
         limit = (tension_limit_N or sim.tension_limit_N
@@ -257,7 +272,23 @@ class SPMSystem(BaseSystem):
         def tension_limit(t, y):
             return float(np.real(self.line(y, p).tension_N)) - limit
 
-        return [slack] + ([tension_limit] if limit is not None else [])
+        return [slack] + ([tension_limit] if limit is not None else []) + fail
+
+    def hawser_tension(self, name: str, y: np.ndarray) -> float:
+        """Hawser tension [N] at state ``y`` (``name``: :data:`HAWSER`)."""
+        return float(np.real(self.line(np.asarray(y, float)).tension_N))
+
+    def hawser_mbl(self, name: str) -> float:
+        """The hawser's breaking strength [N] (validated as given where a failure at
+        the MBL asks for it)."""
+        return float(hawser_law.breaking_strength(self.case.hawser))
+
+    def without_line(self, name: str) -> SPMSystem:
+        """This system after the hawser broke: no hawser load (its tension 0 in the
+        outputs); the vessel drifts off in the current, wind and drift."""
+        new = broken_copy(self, name)
+        new._hawser_on = 0.0
+        return new
 
     def utilisation_warnings(self, states, p=None) -> list[str]:
         """A warning for each equilibrium whose tension exceeds the breaking strength."""
