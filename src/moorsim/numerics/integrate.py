@@ -83,7 +83,9 @@ def integrate(rhs: Callable[[float, np.ndarray], np.ndarray], t_span: tuple[floa
         sol = solve_ivp(rhs, t_span, np.asarray(y0, float), method=method, t_eval=t_eval,
                         rtol=rtol, atol=atol, events=events, dense_output=dense)
     t_events = list(sol.t_events) if sol.t_events is not None else []
-    return Integration(sol.t, sol.y.T, t_events, int(sol.status), str(sol.message),
+    t = np.asarray(sol.t, float)  # a terminal event before the first of t_eval: scipy
+    y = np.asarray(sol.y, float).reshape(len(y0), t.size)  # gives empty lists
+    return Integration(t, y.T, t_events, int(sol.status), str(sol.message),
                        sol.sol if dense else None, _adaptive_stop(sol, events))
 
 
