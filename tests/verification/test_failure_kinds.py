@@ -21,7 +21,6 @@ from moorsim.analysis.simulate import simulate
 from moorsim.io import casefile
 from moorsim.model.case import InitialCondition
 from moorsim.numerics.memory import rk4
-from tests.unit.test_shore_mooring import semi_jetty
 
 
 def load(tmp_path: Path, raw: dict, failures: list[dict]) -> api.Loaded:
@@ -61,6 +60,8 @@ def pulled(tmp_path, raw: dict, failures: list[dict]):
 def jetty(**changes) -> dict:
     """The semi on its catenaries and the made-up jetty (two lines J1, J2 of two 2 MN
     branches, 2e5 N pretension; two fenders), 60 s in steps of 0.1 s."""
+    from tests.unit.test_shore_mooring import semi_jetty
+
     from moorsim.io.vessel_case import base_dir
 
     raw = semi_jetty()
@@ -81,7 +82,7 @@ def test_a_jetty_line_breaks_at_a_time_and_carries_nothing_after(tmp_path):
     assert np.all(j1[after] == 0.0) and j1[~after].min() > 1e5
     assert np.all(ds.jetty_utilisation.sel(jetty_line="J1").values[after] == 0.0)
     # up to the break the run is the intact one (the same steps); after it J2 takes more
-    # of the load (measured: J2 4.0e5 N intact at 60 s, 7.3e5 N after J1 broke)
+    # of the load (measured: J2 1.15 MN intact at 60 s, 1.73 MN after J1 broke)
     np.testing.assert_array_equal(ds.x.values[~after], intact.x.values[~after])
     j2, j2_intact = (d.jetty_tension.sel(jetty_line="J2").values[-1] for d in (ds, intact))
     assert j2 > 1.2 * j2_intact
@@ -90,7 +91,7 @@ def test_a_jetty_line_breaks_at_a_time_and_carries_nothing_after(tmp_path):
 
 def test_a_jetty_line_breaks_at_its_mbl(tmp_path):
     # J1's branches of MBL 1.5e5 N (the line's 3e5 N): the steady load pulls it from its
-    # 2e5 N pretension past 3e5 N (measured crossing of the intact run at 1.9 s)
+    # 2e5 N pretension past 3e5 N (measured crossing of the intact run at 3.30 s)
     raw = jetty(mbl_N=1.5e5)
     intact = simulate(pulled(tmp_path, raw, []), initial=AT_REST)
     t_cross = crossing(intact.time.values, intact.jetty_tension.sel(jetty_line="J1").values,
@@ -98,7 +99,7 @@ def test_a_jetty_line_breaks_at_its_mbl(tmp_path):
     ds = simulate(pulled(tmp_path, raw, [{"line": "J1", "when": "mbl"}]), initial=AT_REST)
     ((name, t_break, reason),) = record(ds)
     assert name == "J1" and reason.endswith("reached MBL 3e+05 N")
-    assert abs(t_break - t_cross) <= 0.1  # within one step (measured in the docs)
+    assert abs(t_break - t_cross) <= 0.1  # within one step (measured: 4e-16 s)
     util = ds.jetty_utilisation.sel(jetty_line="J1").values
     (rec,) = json.loads(ds.attrs["failures"])
     before = ds.time.values <= rec["switch_time_s"] + 1e-9
@@ -139,7 +140,7 @@ def test_a_spread_leg_breaks_at_a_time(tmp_path):
     assert np.all(l1[after] == 0.0) and np.all(l1[~after] > 8e5)  # 814 kN at rest
     assert np.all(ds.line_utilisation.sel(line="L1").values[after] == 0.0)
     # at rest before; then the steady 203 kN towards +x and L2, L3 (anchors at -x) pull
-    # the hull off towards -x (measured: x 23.5 m at rest, -158 m at 200 s)
+    # the hull off towards -x (measured: x -2.5 m at rest, -158 m at 200 s)
     x = ds.x.values
     assert np.ptp(x[~after]) < 1e-6 and x[-1] < x[0] - 100.0
     np.testing.assert_allclose(ds.utilisation.values, ds.line_utilisation.max("line"))
@@ -147,7 +148,7 @@ def test_a_spread_leg_breaks_at_a_time(tmp_path):
 
 def test_a_spread_leg_breaks_at_a_tension_limit(tmp_path):
     # released 15 m off its equilibrium: L1 rises from 686 kN to 1.02 MN; a 950 kN limit
-    # (the intact run's crossing at 0.1 s samples: measured 41.0 s)
+    # (the intact run's crossing at 0.1 s samples: measured 38.87 s)
     limit = 9.5e5
     ref = simulate(spread(tmp_path, []), t_end_s=60.0, output_step_s=0.1, initial=OFFSET)
     t_cross = crossing(ref.time.values, ref.fairlead_tension.sel(line="L1").values, limit)
@@ -157,8 +158,8 @@ def test_a_spread_leg_breaks_at_a_tension_limit(tmp_path):
     reached = float(reason.split()[1])
     assert name == "L1" and reason == f"tension {reached:.6g} N reached the limit 9.5e+05 N"
     # DOP853 locates the event's root: the tension there is the limit to the solver's
-    # tolerance (measured 1e-10 relative), the time the crossing's to the 0.1 s sampling
-    # of the reference (measured 2e-4 s)
+    # tolerance (printed to 6 digits: 950000 N), the time the crossing's to the 0.1 s
+    # sampling of the reference (measured 4.5e-5 s)
     assert reached == pytest.approx(limit, rel=1e-6)
     assert abs(t_break - t_cross) < 0.01
     l1 = ds.fairlead_tension.sel(line="L1").values
@@ -193,8 +194,8 @@ def test_resume_after_a_leg_broke_gives_the_same_record(tmp_path):
 # -- turret (kind turret) --------------------------------------------------------------
 def test_a_turret_leg_breaks_at_a_time_and_the_next_at_its_limit(tmp_path):
     # the FPSO at rest in 2 kn from 180 deg: legs 1, 4 carry 1.545 MN, legs 2, 3 1.530 MN;
-    # leg1 breaks at 200 s, then leg2 rises (measured 1.5428 MN at 1000 s) and breaks at
-    # a 1.535 MN limit: a cascade
+    # leg1 breaks at 200 s, then leg2 rises (to 1.5428 MN at 1000 s without a limit) and
+    # breaks at a 1.535 MN limit (measured at 548.6 s): a cascade
     raw = bundled("garzarios1997-fpso")
     system = load(tmp_path, raw, [{"line": "leg1", "at_s": 200.0},
                                   {"line": "leg2", "tension_N": 1.535e6}]).system
@@ -244,7 +245,7 @@ def test_the_hawser_breaks_at_a_tension_limit(tmp_path):
     # the reason gives the tension to 6 digits
     assert name == "hawser" and float(reason.split()[1]) == pytest.approx(limit, rel=1e-5)
     # the root of the event against the reference's linear crossing between its output
-    # samples (L/(20 Uc) = 2.27 s: measured 0.3 s)
+    # samples (L/(20 Uc) = 2.27 s apart: measured 0.46 s)
     assert abs(t_break - t_cross) < 1.0
     assert np.all(ds.tension.values[ds.time.values > t_break] == 0.0)
     assert "break_hawser" in list(ds.event_kind.values)
