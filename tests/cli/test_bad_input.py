@@ -652,3 +652,47 @@ def test_a_failure_of_an_unknown_line_is_one_line(tmp_path, failures, fragments)
     for command in ("simulate", "equilibria"):
         line = refused(command, path)
         assert all(f in line for f in fragments), line
+
+
+def _jetty_with_failures(tmp_path: Path, failures: list) -> str:
+    """The made-up jetty on the semi with ``failures``."""
+    path = Path(_jetty_case(tmp_path, lambda mooring: None))
+    raw = yaml.safe_load(path.read_text())
+    raw["failures"] = failures
+    path.write_text(yaml.safe_dump(raw, sort_keys=False))
+    return str(path)
+
+
+@pytest.mark.parametrize("case,failures,fragments", [
+    ("spread3-chain-200m", [{"line": "L9", "at_s": 10.0}],
+     ("failures[0].line: 'L9' is not a line of the case", "allowed: L1, L2, L3")),
+    ("turret4-chain-200m", [{"line": "T1", "at_s": 1.0}, {"line": "T5", "when": "mbl"}],
+     ("failures[1].line: 'T5'", "allowed: T1, T2, T3, T4")),
+    ("garzarios1997-fpso", [{"line": "L1", "tension_N": 1e6}],
+     ("failures[0].line: 'L1'", "allowed: leg1, leg2, leg3, leg4")),
+    ("bernitsas1986-spm1", [{"line": "rope", "at_s": 10.0}],
+     ("failures[0].line: 'rope'", "allowed: hawser")),
+    ("bernitsas1986-spm1", [{"line": "hawser"}],
+     ("failures.0", "one of at_s, when, tension_N is required")),
+])
+def test_a_failure_of_an_unknown_leg_or_hawser_is_one_line(tmp_path, case, failures,
+                                                            fragments):
+    path = _with(tmp_path, case, lambda raw: raw.update(failures=failures))
+    line = refused("simulate", path)
+    assert all(f in line for f in fragments), line
+
+
+def test_a_failure_of_an_unknown_jetty_line_is_one_line(tmp_path):
+    path = _jetty_with_failures(tmp_path, [{"line": "J9", "at_s": 10.0}])
+    line = refused("simulate", path)
+    assert "failures[0].line: 'J9' is not a line of the case" in line, line
+    assert "allowed: L1, L2, L3, J1, J2" in line, line
+
+
+def test_a_failure_of_a_hawser_without_a_breaking_strength_at_its_mbl_is_one_line(tmp_path):
+    def table_hawser(raw):
+        raw["hawser"] = {"law": "table", "working_length_m": raw["hawser"]["working_length_m"],
+                         "strain": [0.0, 0.1, 0.2], "tension_N": [0.0, 1e5, 4e5]}
+        raw["failures"] = [{"line": "hawser", "when": "mbl"}]
+    line = refused("simulate", _with(tmp_path, "bernitsas1986-spm1", table_hawser))
+    assert "failures[0].when: 'mbl'" in line and "breaking_strength_N" in line, line
