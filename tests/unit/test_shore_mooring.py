@@ -12,13 +12,21 @@ import dataclasses
 import numpy as np
 import pytest
 import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from moorsim import api
 from moorsim.analysis.equilibria import find_equilibria
 from moorsim.io import casefile
 from moorsim.model.shore import Fender, JettyLine, LoadCurve, shore_arrays
 from moorsim.numerics.memory import rk4
-from moorsim.physics.shore import branch_tension, friction_energy, geometry, shore_loads
+from moorsim.physics.shore import (
+    branch_tension,
+    friction_energy,
+    geometry,
+    rotation,
+    shore_loads,
+)
 from moorsim.system.vessel import VesselSystem
 
 WIRE = {"table": [[0.005, 2e5], [0.01, 6e5], [0.02, 2e6]], "of": "strain"}
@@ -218,3 +226,81 @@ def test_outputs_and_coordinates(loaded):
     assert out["fender_force"].values.shape == (2, 2)
     assert system.output_coords()["jetty_line_role"] == ("jetty_line",
                                                          ["spring", "breast"])
+
+
+# -- verification (issue 12): continuity, a fender never pulls, friction dissipates ----
+def _sway_path(system, step: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Jetty tensions (nj, n) [N], fender forces (nf, n) [N] and the earth load (6, n)
+    [N, N m] along the sway y = -1 ... 2 m at rest in ``step`` [m]: across slack of the
+    jetty lines (taut at y = 0, slack towards the jetty) and the fenders' contact onset
+    (at y = 0.5 m)."""
+    sway = np.arange(-1.0, 2.0 + 1e-12, step)
+    ten, fn, load = [], [], []
+    for s in sway:
+        y = np.zeros(len(system.state_names))
+        y[1] = s
+        out, t, f, _ = system._shore_earth(y, 0.0, 0.0)
+        ten.append(t)
+        fn.append(f)
+        load.append(out)
+    return np.array(ten).T, np.array(fn).T, np.array(load).T
+
+
+def test_line_and_fender_forces_are_continuous_through_slack_and_contact(loaded):
+    # a jump J would leave a step of at least J however fine the sampling; continuous
+    # forces (no constant term in any curve) give steps that shrink with the sampling:
+    # the largest step at 1 mm is within 0.11 of that at 1 cm (measured 0.1000-0.1001
+    # for every quantity: the forces are piecewise smooth; slack at y = 0.622 m, contact
+    # at 0.501 m), and no step exceeds the steepest slope times the step (fender F1
+    # 1.545e7 N/m, F2's table 4.4e7 N/m on its last segment)
+    system = loaded.system
+    coarse, fine = _sway_path(system, 1e-2), _sway_path(system, 1e-3)
+    for c, f in zip(coarse, fine, strict=True):
+        big_c, big_f = (np.abs(np.diff(a, axis=1)).max(axis=1) for a in (c, f))
+        assert np.all(big_f <= 0.11 * big_c + 1e-6), (big_f / big_c)
+    ten, fn, _ = fine
+    assert np.any(ten[:, 0] > 0) and np.any(ten[:, -1] == 0)  # through slack
+    assert np.any(fn[:, 0] == 0) and np.any(fn[:, -1] > 0)  # through contact
+    assert np.abs(np.diff(fn[0])).max() <= K_FENDER * 1e-3 * (1 + 1e-9)
+    assert np.abs(np.diff(fn[1])).max() <= (3e7 - 8e6) / 0.5 * 1e-3 * (1 + 1e-9)
+
+
+_F = _fender_arrays()
+_N = np.array([0.0, -1.0, 0.0])
+finite = st.floats(-1.0, 1.0, allow_nan=False)
+
+
+@settings(max_examples=300, deadline=None)
+@given(pos=st.tuples(st.floats(-2, 2), st.floats(-2, 2), st.floats(-2, 2), finite, finite,
+                     st.floats(-np.pi, np.pi)),
+       vel=st.tuples(*[st.floats(-3, 3)] * 6), current=st.floats(0, 2))
+def test_a_fender_never_pulls_in_any_state(pos, vel, current):
+    # property (hypothesis): the normal force is >= 0, the load along the panel's
+    # normal is that force (friction lies in the panel plane; rounding 1e-9 of it), it
+    # pushes the hull out of the panel, and a separated contact carries nothing
+    y = np.array([*pos, *vel], float)
+    out, fn, pw = np.empty(6), np.empty(1), np.empty(1)
+    shore_loads(y, current, 0.7, *geometry(_F), out, np.empty(0), fn, pw)
+    rot = rotation(y[3], y[4], y[5])
+    delta = float((_F["panel"][0] - y[:3] - rot @ _F["contact"][0]) @ _N)
+    assert fn[0] >= 0.0 and pw[0] >= 0.0
+    assert float(out[:3] @ _N) == pytest.approx(fn[0], rel=1e-9, abs=1e-6)
+    if delta <= 0.0:
+        assert fn[0] == 0.0 and np.all(out == 0.0) and pw[0] == 0.0
+    else:
+        assert fn[0] == pytest.approx(K_FENDER * delta, rel=1e-12)
+
+
+def test_friction_energy_of_a_run_is_positive_and_the_power_integral(loaded):
+    # a run from a state sliding along the fenders: the dissipated power is >= 0 at
+    # every sample, the energy never falls, is positive at the end and is the
+    # trapezoidal integral of the power (to rounding, 1e-12)
+    from moorsim.analysis.simulate import run
+
+    system = loaded.system.with_params({"steady_fy": 2e6, "steady_fx": 3e5})
+    res = run(system, _moving(system), 20.0, 0.1, 1e-8, [], "RK4")
+    energy = system.time_outputs(res.t, res.y)["fender_friction_energy"].values
+    power = system.outputs(res.y.T)["fender_friction_power"].values
+    assert np.all(power >= 0.0) and np.all(np.diff(energy, axis=1) >= 0.0)
+    assert np.all(energy[:, -1] > 0.0)
+    np.testing.assert_allclose(energy[:, -1], np.trapezoid(power, res.t, axis=1), rtol=1e-12)
