@@ -243,7 +243,8 @@ class VesselSystem(BaseSystem):
         f[1] += pv["steady_fy"]
         f[5] += pv["steady_mz"]
         if self.case.mooring is not None:
-            f += self._lines6(pos) + self._trim
+            f += self._lines6(pos)
+        f += self._trim  # the ballast of the lines at rest: catenaries and jetty lines
         out = f.copy()
         out[0], out[1] = c * f[0] + s * f[1], -s * f[0] + c * f[1]
         out[3], out[4] = c * f[3] + s * f[4], -s * f[3] + c * f[4]
