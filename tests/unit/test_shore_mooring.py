@@ -304,3 +304,25 @@ def test_friction_energy_of_a_run_is_positive_and_the_power_integral(loaded):
     assert np.all(power >= 0.0) and np.all(np.diff(energy, axis=1) >= 0.0)
     assert np.all(energy[:, -1] > 0.0)
     np.testing.assert_allclose(energy[:, -1], np.trapezoid(power, res.t, axis=1), rtol=1e-12)
+
+
+def test_jetty_only_rest_is_the_statics_in_the_reference_and_the_sweep(tmp_path):
+    # no catenaries: the ballast trim of the jetty lines' vertical load and heel at rest
+    # must enter the reference rhs (and so the statics) as it enters the compiled sweep
+    # (the reference once left it out without catenaries: the sweep then moved 0.011
+    # off the statics in 10 s); both stay at the rest point to rounding
+    # (1e-12 m, rad; measured 1e-15)
+    from moorsim.io.vessel_case import base_dir
+
+    raw = semi_jetty()
+    raw["hydro"]["wamit"] = str(base_dir("iea15-semi-decay") / raw["hydro"]["wamit"])
+    raw["mooring"].pop("lines")
+    raw["mooring"].pop("line_types", None)
+    path = tmp_path / "jetty-only.yaml"
+    path.write_text(yaml.safe_dump(raw, sort_keys=False))
+    system = api.load(str(path)).system
+    assert system.case.mooring is None and np.abs(system._trim).max() > 1e5
+    eq = find_equilibria(system)[0][0]  # pulled onto the fenders (y 0.503 m)
+    ref = rk4(system.rhs, 0.0, eq, 0.1, 100)[-1]
+    fast = system.stepper("RK4")(0.0, eq, 0.1, 100)[-1]
+    assert np.abs(ref[:6] - eq[:6]).max() < 1e-12 and np.abs(fast[:6] - eq[:6]).max() < 1e-12
