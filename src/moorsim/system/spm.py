@@ -33,8 +33,6 @@ from ..results.names import VARIABLES
 from .base import BaseSystem, Guess, Output
 from .failure import broken_copy, failure_events
 
-HAWSER = "hawser"  # the component name of the hawser (``failures: - {line: hawser}``)
-
 
 @dataclass(frozen=True)
 class LineState:
@@ -275,7 +273,7 @@ class SPMSystem(BaseSystem):
         return [slack] + ([tension_limit] if limit is not None else []) + fail
 
     def hawser_tension(self, name: str, y: np.ndarray) -> float:
-        """Hawser tension [N] at state ``y`` (``name``: :data:`HAWSER`)."""
+        """Hawser tension [N] at state ``y`` (``name``: "hawser", its component name)."""
         return float(np.real(self.line(np.asarray(y, float)).tension_N))
 
     def hawser_mbl(self, name: str) -> float:
