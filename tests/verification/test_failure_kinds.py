@@ -251,3 +251,21 @@ def test_the_hawser_breaks_at_a_tension_limit(tmp_path):
     assert "break_hawser" in list(ds.event_kind.values)
     sb = raw["hawser"]["breaking_strength_N"]
     np.testing.assert_allclose(ref.utilisation.values, ref.tension.values / sb, rtol=1e-14)
+
+
+def test_the_hawser_mbl_is_its_breaking_strength(tmp_path):
+    # when: mbl on the hawser: the event 1 - T / Sb with Sb the hawser's breaking
+    # strength (3.03 MN here, far above the run's 15 kN: the event is checked, not run);
+    # none once the hawser broke
+    raw = bundled("bernitsas1986-spm1")
+    system = load(tmp_path, raw, [{"line": "hawser", "when": "mbl"}]).system
+    (event,) = [e for e in system.events() if e.__name__ == "break_hawser"]
+    y = system.rest_state([-90.0, 5.0, 0.1])
+    ten = system.hawser_tension("hawser", y)
+    assert ten > 0 and system.hawser_mbl("hawser") == raw["hawser"]["breaking_strength_N"]
+    assert event(0.0, y) == pytest.approx(1.0 - ten / 3027571.0, rel=1e-15)
+    broken, info = event.switch(0.0, y)
+    assert info == {"component": "hawser", "reason": f"tension {ten:.6g} N reached MBL "
+                                                     "3.028e+06 N"}
+    assert broken.events() == [] and broken.hawser_tension("hawser", y) == 0.0
+    assert np.all(broken.rhs(0.0, y)[3:] != system.rhs(0.0, y)[3:])
