@@ -96,7 +96,7 @@ def test_spm_statics_are_the_mean_of_a_run(name):
         assert np.ptp(ds.psi.values[tail]) < np.radians(2.0)  # it did settle
 
 
-@pytest.mark.slow  # a cold hydro cache solves the case's panel model first (~5 min)
+@pytest.mark.slow  # a cold cache derives the bundled database first (63 s in all here)
 @pytest.mark.parametrize("name", _cases(JETTY, "vessel"))
 def test_calm_vessel_statics_are_the_mean_of_a_run(tmp_path, name):
     # waves off, a steady load off the jetty (2e5 N surge, 1e6 N sway, 2e7 N m yaw: the
