@@ -21,6 +21,7 @@ from ..physics.current_loads import LeiteCurrentModel
 from ..physics.current_models import CrossFlowStripModel, DerivativeCurrentModel
 from .casefile import _format_error
 from .mooring_case import _line_type
+from .schema import failures_of
 from .turret_schema import TurretCaseSpec
 
 
@@ -127,4 +128,5 @@ def to_turret(spec: TurretCaseSpec, source: str = "") -> MooredCase:
                       0.0 if wind is None else wind.speed_mps,
                       math.radians(180.0 if wind is None else wind.direction_deg),
                       line_drag=legs.drag, description=spec.description, spec=spec,
-                      wave_drift=slow_drift_of(spec, source))
+                      wave_drift=slow_drift_of(spec, source),
+                      failures=failures_of(spec.failures))

@@ -18,13 +18,14 @@ from ..errors import CaseError
 from ..hydro.database import read_database
 from ..hydro.panel import cached
 from ..hydro.pipeline import derive
-from ..model.case import Failure, InitialCondition, SimulationSettings
+from ..model.case import InitialCondition, SimulationSettings
 from ..model.floating import FloatingBody, VesselCase
 from ..model.line_dynamics import LineDynamics
 from ..model.shore import Fender, JettyLine, LoadCurve, ShoreMooring, shore_arrays
 from ..physics import waves as wv
 from ..physics.shore import branch_tension, unstretched_length
 from .casefile import _angle, _speed
+from .schema import failures_of
 from .vessel_schema import DOF_NAMES, VesselCaseSpec
 
 DERIVED_FORMAT = 2  # bump when derive() gives other results for the same inputs
@@ -322,9 +323,3 @@ def line_dynamics_of(m) -> LineDynamics | None:
     if m.line_dynamics != "moordyn":
         return None
     return LineDynamics(**m.moordyn.model_dump())
-
-
-def failures_of(specs) -> tuple[Failure, ...]:
-    """The frozen failures of a case's ``failures`` list."""
-    return tuple(Failure(f.line, at_s=f.at_s, tension_N=f.tension_N, mbl=f.when == "mbl")
-                 for f in specs)

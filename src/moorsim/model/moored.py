@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .case import InitialCondition, SimulationSettings
+from .case import Failure, InitialCondition, SimulationSettings
 from .hull import HullInertia
 from .lines import MooringSystem
 from .wave_drift import SlowDrift
@@ -25,6 +25,7 @@ class MooredCase:
     and Mz [N m] about the CG. ``hull`` is None for a case that only has statics;
     ``hydrostatics`` the 6x6 linear restoring matrix [N/m, N m/rad] for 6-DOF statics;
     ``wave_drift`` the mean wave drift of a sea state (per unit Hs^2) or None.
+    ``failures`` the lines that break in a simulation.
     """
 
     name: str
@@ -43,6 +44,7 @@ class MooredCase:
         initial=InitialCondition(from_equilibrium=1)))
     hydrostatics: np.ndarray | None = field(default=None, compare=False)
     wave_drift: SlowDrift | None = None
+    failures: tuple[Failure, ...] = ()
     spec: object | None = field(default=None, compare=False, repr=False)
 
     @property
