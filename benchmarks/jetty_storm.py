@@ -4,7 +4,7 @@ the same case with its jetty lines in MoorDyn, in the same run (issue 12).
 The case: ``vanoortmerssen-tanker-jetty`` as bundled (van Oortmerssen's 200 000 dwt
 tanker at an open jetty on four lines, each two wires with nylon tails, and two stiff
 fenders with friction; the thesis's Pierson-Moskowitz beam sea Hs 2.6 m, T1 8.9 s, with
-slowly varying drift, but in 200 equal-energy components over 0.3-1.2 rad/s rather than
+slowly varying drift, but in 100 equal-energy components over 0.3-1.2 rad/s rather than
 the thesis's 15-band comb, which repeats every 251 s; state-space radiation; RK4 at the
 case's 0.2 s), run for 3 hours.
 
@@ -39,7 +39,7 @@ from moorsim.analysis.simulate import simulate
 
 CASE, T_END, SHORT = "vanoortmerssen-tanker-jetty", 10800.0, 300.0
 REPEAT = 3
-SEA = ["waves.n_components=200", "waves.discretisation=equal-area",
+SEA = ["waves.n_components=100", "waves.discretisation=equal-area",
        "waves.omega_range_radps=[0.3,1.2]"]
 MOORDYN = [*SEA, "mooring.line_dynamics=moordyn", "mooring.moordyn.time_step_s=2e-4"]
 

@@ -304,3 +304,13 @@ def test_simulate_prints_a_line_failure(tmp_path):
     assert list(ds.event_kind.values) == ["break_L2"]
     assert json.loads(ds.attrs["failures"])[0]["component"] == "L2"
     assert float(ds.fairlead_tension.sel(line="L2")[-1]) == 0.0
+
+
+def test_simulate_writes_its_default_output_where_no_out_folder_exists(tmp_path):
+    # the default result (and its checkpoint) go to out/, which a fresh folder lacks
+    # (it crashed with FileNotFoundError on the checkpoint's temporary file)
+    res = subprocess.run([sys.executable, "-m", "moorsim", "simulate", "bernitsas1986-spm1",
+                          "--t-end", "20"], capture_output=True, text=True, cwd=tmp_path)
+    assert res.returncode == 0, res.stderr
+    assert (tmp_path / "out" / "bernitsas1986-spm1_simulation.nc").exists()
+    assert not list((tmp_path / "out").glob("*.checkpoint.npz*"))

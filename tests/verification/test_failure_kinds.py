@@ -15,12 +15,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from resume_helpers import interrupted_and_resumed
 
 from moorsim import api
 from moorsim.analysis.simulate import simulate
 from moorsim.io import casefile
 from moorsim.model.case import InitialCondition
 from moorsim.numerics.memory import rk4
+
+CASES = Path(casefile.__file__).parents[1] / "cases"
 
 
 def load(tmp_path: Path, raw: dict, failures: list[dict]) -> api.Loaded:
@@ -32,7 +35,13 @@ def load(tmp_path: Path, raw: dict, failures: list[dict]) -> api.Loaded:
 
 
 def bundled(name: str) -> dict:
-    return casefile.read_raw(name)
+    """The bundled case ``name`` as a mapping, its database path made absolute (it is
+    written elsewhere)."""
+    raw = casefile.read_raw(name)
+    db = (raw.get("hydro") or {}).get("database")
+    if db is not None:
+        raw["hydro"] = {**raw["hydro"], "database": str(CASES / db)}
+    return raw
 
 
 def record(ds) -> list[tuple[str, float, str]]:
@@ -169,21 +178,9 @@ def test_a_spread_leg_breaks_at_a_tension_limit(tmp_path):
 def test_resume_after_a_leg_broke_gives_the_same_record(tmp_path):
     system = spread(tmp_path, [{"line": "L1", "at_s": 50.0}])
     full = simulate(system, t_end_s=150.0, output_step_s=1.0)
-    ckpt = tmp_path / "run.ckpt.npz"
-
-    class Stop(Exception):
-        pass
-
-    def interrupt(frac: float) -> None:
-        if frac >= 0.6:  # after the break at 1/3 of the run
-            raise Stop
-
-    with pytest.raises(Stop):
-        simulate(system, t_end_s=150.0, output_step_s=1.0, progress=interrupt,
-                 checkpoint=ckpt)
-    seen: list[float] = []
-    resumed = simulate(system, t_end_s=150.0, output_step_s=1.0, progress=seen.append,
-                       checkpoint=ckpt)
+    resumed, seen = interrupted_and_resumed(  # stopped after the break at 1/3
+        lambda **kw: simulate(system, t_end_s=150.0, output_step_s=1.0, **kw),
+        tmp_path / "run.ckpt.npz")
     assert min(seen) > 0.6  # the break was not integrated again
     assert resumed.attrs["failures"] == full.attrs["failures"]
     # the same integration from the same checkpointed state (measured: identical)

@@ -10,8 +10,8 @@ import json
 from pathlib import Path
 
 import numpy as np
-import pytest
 import yaml
+from resume_helpers import interrupted_and_resumed
 
 from moorsim import api
 from moorsim.analysis.simulate import simulate
@@ -129,19 +129,8 @@ def test_mbl_failure_names_the_mbl(tmp_path):
 def test_resume_after_a_break_gives_the_same_record(tmp_path):
     system = semi(tmp_path, [{"line": "L1", "at_s": 50.0}]).system
     full = simulate(system)
-    ckpt = tmp_path / "run.ckpt.npz"
-
-    class Stop(Exception):
-        pass
-
-    def interrupt(frac: float) -> None:
-        if frac >= 0.6:  # after the break at 1/3 of the run
-            raise Stop
-
-    with pytest.raises(Stop):
-        simulate(system, progress=interrupt, checkpoint=ckpt)
-    seen: list[float] = []
-    resumed = simulate(system, progress=seen.append, checkpoint=ckpt)
+    resumed, seen = interrupted_and_resumed(  # stopped after the break at 1/3
+        lambda **kw: simulate(system, **kw), tmp_path / "run.ckpt.npz")
     assert min(seen) > 0.6  # the break was not integrated again
     assert resumed.attrs["failures"] == full.attrs["failures"]
     np.testing.assert_array_equal(resumed.event_time.values, full.event_time.values)

@@ -112,6 +112,7 @@ def _save_checkpoint(path: Path | None, key, state: _Run) -> None:
     switched systems on resume) and the convolution's history."""
     if path is None:
         return
+    path.parent.mkdir(parents=True, exist_ok=True)  # the default out/ may not exist yet
     tmp = path.with_name(path.name + ".tmp.npz")
     memory = state.memory
     history = memory.buffer[:memory.count] if memory is not None else np.zeros((0, 6))
