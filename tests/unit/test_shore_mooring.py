@@ -99,6 +99,23 @@ def test_series_of_linear_elements_is_k1_k2_over_their_sum():
         assert ew == pytest.approx(e * k2 / (k1 + k2), rel=1e-12)
 
 
+def test_closed_form_split_of_a_wire_and_a_convex_tail_equals_the_root():
+    # the jetty case's pair, a linear wire 9e7 N and a tail 4.8e6 s + 4.8e6 s^2 over 11 m
+    # (as elongation: a = 4.36e5 N/m, b = 3.97e4 N/m^2), solved in closed form, against
+    # brentq on T_w(e_w) = T_t(e - e_w); measured 3e-16 relative
+    from scipy.optimize import brentq
+
+    k, a, b = 9e7, 4.8e6 / 11.0, 4.8e6 / 121.0
+    bank = _bank(LoadCurve(coefficients=(k,)), LoadCurve(coefficients=(a, b)))
+    for e in (1e-6, 0.05, 0.8, 3.0):
+        t, ew = branch_tension(bank, 0, 1, e)
+        root = brentq(lambda x, e=e: k * x - (a * (e - x) + b * (e - x) ** 2), 0.0, e,
+                      xtol=1e-16 * e, rtol=1e-15)
+        assert ew == pytest.approx(root, rel=1e-12)
+        assert t == pytest.approx(k * root, rel=1e-12)
+        assert t == pytest.approx(a * (e - ew) + b * (e - ew) ** 2, rel=1e-12)
+
+
 def test_parallel_branches_carry_n_times_one_at_the_same_split():
     # a line of n branches: n x the tension of one branch at its elongation, and the
     # split makes wire and tail tensions equal (bisection to 1e-15 e: tolerance 1e-9)

@@ -69,6 +69,39 @@ def curve_slope(x: float, k: int, ckind, cx, ct, cn, cc) -> float:
     return (ct[k, i] - ct[k, i - 1]) / (cx[k, i] - cx[k, i - 1])
 
 
+@numba.njit(cache=True, inline="always")
+def curve_both(x: float, k: int, ckind, cx, ct, cn, cc) -> tuple[float, float]:
+    """(tension [N], dT/dx [N/m]) of bank curve ``k`` at ``x`` [m] in one pass: as
+    :func:`curve_tension` and :func:`curve_slope`."""
+    if x <= 0.0:
+        return 0.0, 0.0
+    if ckind[k] == 0:
+        t, dt = 0.0, 0.0
+        for d in range(cc.shape[1] - 1, -1, -1):  # Horner for sum c_d x^(d+1) and its slope
+            dt = dt * x + (d + 1) * cc[k, d]
+            t = (t + cc[k, d]) * x
+        return t, dt
+    n = cn[k]
+    i = 1
+    while i < n - 1 and x > cx[k, i]:
+        i += 1
+    x0, x1, t0, t1 = cx[k, i - 1], cx[k, i], ct[k, i - 1], ct[k, i]
+    slope = (t1 - t0) / (x1 - x0)
+    return t0 + slope * (x - x0), slope
+
+
+@numba.njit(cache=True, inline="always")
+def _degree(k: int, ckind, cc) -> int:
+    """The degree of bank curve ``k`` if a polynomial (its last nonzero coefficient),
+    else 0 (a table)."""
+    if ckind[k] != 0:
+        return 0
+    d = cc.shape[1]
+    while d > 0 and cc[k, d - 1] == 0.0:
+        d -= 1
+    return d
+
+
 @numba.njit(cache=True)
 def series_split(e: float, wire: int, tail: int, ckind, cx, ct, cn, cc):
     """(tension [N], wire elongation [m]) of one branch at total elongation ``e`` [m]:
@@ -76,37 +109,44 @@ def series_split(e: float, wire: int, tail: int, ckind, cx, ct, cn, cc):
     with equal tensions: ``g(e_w) = T_w(e_w) - T_t(e - e_w)`` is nondecreasing (one
     root), solved by Newton from the secant estimate ``e T_t(e) / (T_w(e) + T_t(e))``
     within a bracket kept by the signs (a step leaving it, or a flat slope, bisects)
-    until a step or the bracket is below :data:`SERIES_TOL` e. A linear pair is exact
-    at the first trial; the jetty case's wire and convex tail take 2-3 steps (bisection
-    took about fifty)."""
+    until a step or the bracket is below :data:`SERIES_TOL` e; the tension is that of
+    the last evaluated split (one step of at most SERIES_TOL e from the root). A linear
+    wire with a linear or quadratic tail (non-negative coefficients; the jetty case's
+    wire and convex nylon tail) has the split in closed form and skips the iteration
+    (a general pair took 2-3 Newton steps, bisection about fifty)."""
     if e <= 0.0:
         return 0.0, e
     if tail < 0:
         return curve_tension(e, wire, ckind, cx, ct, cn, cc), e
+    if _degree(wire, ckind, cc) == 1 and 1 <= _degree(tail, ckind, cc) <= 2:
+        k, a, b = cc[wire, 0], cc[tail, 0], cc[tail, 1] if cc.shape[1] > 1 else 0.0
+        if k > 0.0 and a >= 0.0 and b >= 0.0 and a + b > 0.0:
+            # a linear wire k e_w and a tail a e_t + b e_t^2: with k (e - e_t) = a e_t +
+            # b e_t^2, e_t is the positive root of b e_t^2 + (a + k) e_t - k e = 0,
+            # written without cancellation
+            et = 2.0 * k * e / ((a + k) + math.sqrt((a + k) ** 2 + 4.0 * b * k * e))
+            return k * (e - et), e - et
     lo, hi = 0.0, e
     tw, tt = curve_tension(e, wire, ckind, cx, ct, cn, cc), curve_tension(
         e, tail, ckind, cx, ct, cn, cc)
     mid = e * tt / (tw + tt) if tw + tt > 0.0 else 0.5 * e
     for _ in range(100):
-        g = (curve_tension(mid, wire, ckind, cx, ct, cn, cc)
-             - curve_tension(e - mid, tail, ckind, cx, ct, cn, cc))
+        tw, sw = curve_both(mid, wire, ckind, cx, ct, cn, cc)
+        tt, st = curve_both(e - mid, tail, ckind, cx, ct, cn, cc)
+        g = tw - tt
         if g > 0.0:
             hi = mid
         elif g < 0.0:
             lo = mid
         else:
             break
-        slope = (curve_slope(mid, wire, ckind, cx, ct, cn, cc)
-                 + curve_slope(e - mid, tail, ckind, cx, ct, cn, cc))
+        slope = sw + st
         nxt = mid - g / slope if slope > 0.0 else 0.5 * (lo + hi)
         if not lo < nxt < hi:
             nxt = 0.5 * (lo + hi)
-        done = abs(nxt - mid) <= SERIES_TOL * e or hi - lo <= SERIES_TOL * e
-        mid = nxt
-        if done:
+        if abs(nxt - mid) <= SERIES_TOL * e or hi - lo <= SERIES_TOL * e:
             break
-    tw = curve_tension(mid, wire, ckind, cx, ct, cn, cc)
-    tt = curve_tension(e - mid, tail, ckind, cx, ct, cn, cc)
+        mid = nxt
     return 0.5 * (tw + tt), mid
 
 
