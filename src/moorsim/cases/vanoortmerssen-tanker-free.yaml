@@ -1,7 +1,8 @@
 # The 200 000 dwt tanker of van Oortmerssen (1976, 1977; seeds 003/004) free floating in
 # water 1.2 times its draft, in its panel-method database (the hydro case
-# vanoortmerssen-tanker-shallow: solved by Capytaine on the first load, about 3 minutes
-# here, then cached), in an irregular head sea.
+# vanoortmerssen-tanker-shallow, bundled solved with its drift: see
+# vanoortmerssen-tanker-jetty), in an irregular head sea, first order only (free
+# floating, nothing holds it against the mean drift: waves.drift none).
 # Displacement 235 000 m^3 and GM 5.78 m are the OTC 2882 Table I values; the radii of
 # gyration (0.35 B in roll, 0.25 L in pitch and yaw) are ESTIMATED (not in the seeds);
 # the roll restoring is rho g V GM (the database's is the buoyancy part about its
@@ -15,7 +16,7 @@ name: vanoortmerssen-tanker-free
 description: van Oortmerssen's 200 000 dwt tanker free floating in shallow water, head sea
 source: van Oortmerssen 1976/1977 (seeds 003/004), Table I; radii of gyration estimated
 hydro:
-  case: vanoortmerssen-tanker-shallow
+  database: data/vanoortmerssen-tanker-shallow.nc   # the hydro case, solved (with drift)
   kernel_t_max_s: 60.0
   kernel_dt_s: 0.2
   state_space_error: 0.05
@@ -34,6 +35,7 @@ waves:
   omega_range_radps: [0.3, 1.2]
   seed: 1
   ramp_s: 60.0
+  drift: none                     # free floating: the mean drift has no equilibrium
 simulation:
   t_end_s: 1800.0
   output_step_s: 0.2
