@@ -77,7 +77,7 @@ def slow_drift_of(spec, source: str) -> SlowDrift | None:
         damping = damping.reshape(3, 2, -1)
     inside = float(np.sum(s * weights)) * 16.0  # Hs^2 = 16 m0 at unit Hs
     outside = max(0.0, 1.0 - inside)
-    if outside > 0.02:
+    if outside > 0.02 and w.hs_m > 0.0:  # calm water (Hs 0) has no drift to miss
         LOG.warning("waves: %.1f %% of the spectrum's variance lies outside the drift "
                     "table's %.3g-%.3g rad/s and gives no drift", 100 * outside,
                     table.omega[0], table.omega[-1])
