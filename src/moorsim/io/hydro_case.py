@@ -49,10 +49,25 @@ def hull_mesh(spec: HydroCaseSpec, source: str, omega_max: float):
         return hulls.box_barge(h.length_m, h.beam_m, h.draft_m, **common)
     if h.shape == "ship":
         return hulls.ship_hull(h.length_m, h.beam_m, h.draft_m, h.block_coefficient, **common)
+    if h.shape == "offsets":
+        return _offsets_mesh(h, source, common)
     path = Path(h.mesh_file)
     if not path.is_absolute() and Path(source).is_file():
         path = Path(source).parent / path
     return hulls.load_mesh(path, water_depth=depth)
+
+
+def _offsets_mesh(h, source: str, common: dict):
+    """The hull of a table of offsets (a file path relative to the case file)."""
+    from ..hydro import offsets as of
+
+    name = h.offsets
+    if name not in of.BUNDLED and not Path(name).is_absolute() and Path(source).is_file():
+        name = str(Path(source).parent / name)
+    table = of.read_offsets(name)
+    if h.prismatic_coefficient is not None:
+        table = of.with_prismatic(table, h.prismatic_coefficient)
+    return of.offsets_hull(table, h.length_m, h.beam_m, h.draft_m, **common)
 
 
 def add_drift(ds: xr.Dataset, spec: HydroCaseSpec, mesh, omega: np.ndarray,

@@ -37,14 +37,23 @@ Time = Annotated[float, Field(gt=0, le=1e5)]  # [s]
 
 
 class HydroHullSpec(Strict):
-    """The hull: a box barge or a ship from main particulars, or any mesh file."""
+    """The hull: a box barge or a ship from main particulars, a table of offsets, or any
+    mesh file."""
 
-    shape: Literal["box", "ship", "mesh"] = Field(description="hull form")
+    shape: Literal["box", "ship", "offsets", "mesh"] = Field(
+        description="hull form: a box barge, moorsim's parametric ship, a table of offsets "
+                    "(a published lines plan) scaled to length, beam and draft, or a mesh")
     length_m: HullLength | None = Field(None, description="length [m] (box, ship)")
     beam_m: HullLength | None = Field(None, description="beam [m] (box, ship)")
     draft_m: HullLength | None = Field(None, description="draft [m] (box, ship)")
     block_coefficient: Positive | None = Field(None, le=1.0,
                                                description="ship: block coefficient [-]")
+    offsets: str | None = Field(
+        None, description="offsets: a bundled table (bsra-cb080: the BSRA series' C_B 0.80 "
+                          "parent) or a CSV file (moorsim.hydro.offsets)")
+    prismatic_coefficient: Annotated[float, Field(ge=0.5, lt=1.0)] | None = Field(
+        None, description="offsets: change the form's prismatic coefficient to this by "
+                          "Lackenby's 1 - C_P variation [-] (omit: the table's)")
     mesh_file: str | None = Field(None, description="mesh: a file Capytaine reads (path)")
     panel_size_m: HullLength | None = Field(
         None, description="largest panel size [m] (default from the shortest wavelength)")
@@ -54,6 +63,7 @@ class HydroHullSpec(Strict):
     def _given(self) -> HydroHullSpec:
         need = {"box": ("length_m", "beam_m", "draft_m"),
                 "ship": ("length_m", "beam_m", "draft_m", "block_coefficient"),
+                "offsets": ("length_m", "beam_m", "draft_m", "offsets"),
                 "mesh": ("mesh_file",)}[self.shape]
         missing = [n for n in need if getattr(self, n) is None]
         if missing:
