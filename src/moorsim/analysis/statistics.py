@@ -41,18 +41,18 @@ def _cycles(x: np.ndarray) -> list[np.ndarray]:
     return [x[a:b] for a, b in zip(up[:-1], up[1:], strict=True)]
 
 
-def _peaks(x: np.ndarray) -> np.ndarray:
-    """Largest excursion above zero between successive up-crossings of zero."""
-    return np.array([c.max() for c in _cycles(x)])
-
-
 def h13(x: np.ndarray) -> float:
     """Significant double amplitude of a record [its unit]: the mean of the highest third
     of its cycles' crest-to-trough heights, cycles between zero up-crossings of its mean
     (the thesis's F1/3 of seeds 003/004; 4 sigma only for a narrow-band Gaussian record).
     NaN with fewer than 3 cycles."""
     x = np.asarray(x, float)
-    heights = np.sort([c.max() - c.min() for c in _cycles(x - x.mean())])[::-1]
+    return _h13(_cycles(x - x.mean()))
+
+
+def _h13(cycles: list[np.ndarray]) -> float:
+    """:func:`h13` of the cycles of a record about its mean."""
+    heights = np.sort([c.max() - c.min() for c in cycles])[::-1]
     return float(np.mean(heights[: heights.size // 3])) if heights.size >= 3 else math.nan
 
 
@@ -62,13 +62,14 @@ def channel(t: np.ndarray, x: np.ndarray) -> dict[str, float]:
     mean, std = float(np.mean(x)), float(np.std(x))
     out = {"mean": mean, "std": std, "sda": 4.0 * std, "max": float(x.max()),
            "min": float(x.min())}
-    peaks = _peaks(x - mean) if std > 0 else np.zeros(0)
+    cycles = _cycles(x - mean) if std > 0 else []
+    peaks = np.array([c.max() for c in cycles])  # largest excursion above the mean
     duration = float(t[-1] - t[0])
     n = peaks.size
     out.update(tz=duration / n if n else math.nan, n_peaks=float(n))
     out["mpm_rayleigh"] = (mean + std * math.sqrt(2.0 * math.log(n)) if n > 1 else math.nan)
     out["mpm_weibull"], out["weibull_shape"] = _weibull(peaks, mean)
-    out["h13"] = h13(x) if std > 0 else math.nan
+    out["h13"] = _h13(cycles)
     return out
 
 

@@ -52,30 +52,17 @@ def system_drag(ms, loads, q, velocity, current=(0.0, 0.0), share: float = 1.0) 
     = (dx/dt, dy/dt, dpsi/dt) of the vessel [m/s, rad/s]; ``current`` earth (x, y) [m/s].
     Line shapes follow the solved catenaries (multi-segment lines as straight chords).
     """
-    from ..physics.catenary_shape import shape
-
     a = ms.arrays()
     cat = loads.catenary
     x, y = q[0], q[1]
     out = np.zeros(3)
     for i, line in enumerate(ms.lines):
-        anchor, fair = a["anchor"][i], loads.fairleads[i]
+        fair = loads.fairleads[i]
         arm = fair[:2] - np.array([x, y])
         v_fair = np.array([velocity[0] - velocity[2] * arm[1] - current[0],
                            velocity[1] + velocity[2] * arm[0] - current[1], 0.0])
-        d = fair[:2] - anchor[:2]
-        xf = float(np.hypot(*d))
-        u = d / xf if xf > 0 else np.array([1.0, 0.0])
-        if line.segments is None:
-            s, z = shape(int(cat.profile[i]), cat.HF[i], cat.VF[i], cat.HA[i], cat.VA[i],
-                         cat.LBot[i], a["L"][i], a["ea"][i], a["w"][i], a["cb"][i], xf,
-                         fair[2] - anchor[2])
-        else:
-            s, z = np.linspace(0.0, xf, 30), np.linspace(0.0, fair[2] - anchor[2], 30)
-        pts = np.column_stack([anchor[0] + s * u[0], anchor[1] + s * u[1], anchor[2] + z])
-        lt = line.line_type
-        f = line_drag(pts, float(cat.LBot[i]), v_fair, lt.d_vol, lt.cd_normal, lt.cd_axial,
-                      ms.rho, share)
+        f = _drag_of_line(ms, a, i, fair, v_fair, cat if line.segments is None else None,
+                          i, float(cat.LBot[i]), share)
         out[:2] += f[:2]
         out[2] += arm[0] * f[1] - arm[1] * f[0]
     return out
@@ -89,8 +76,6 @@ def turret_drag(ms, loads, q, velocity, turret_x: float) -> tuple[float, float, 
     the water in body axes and the two yaw rates; the turret centre sits ``turret_x``
     [m] ahead of the CG.
     """
-    from ..physics.catenary_shape import shape
-
     x, y, psi, _ = q
     u, v, r, rt = velocity
     a, cat = ms.arrays(), loads.catenary
@@ -99,20 +84,11 @@ def turret_drag(ms, loads, q, velocity, turret_x: float) -> tuple[float, float, 
     # turret centre through the water: the CG's (earth axes) plus r x arm
     v_centre = np.array([c * u - s * v, s * u + c * v]) + r * turret_x * np.array([-s, c])
     force, moment = np.zeros(2), 0.0
-    for i, line in enumerate(ms.lines):
-        anchor, fair = a["anchor"][i], loads.fairleads[i]
+    for i in range(len(ms.lines)):
+        fair = loads.fairleads[i]
         arm = fair[:2] - centre
         vel_f = np.array([v_centre[0] - rt * arm[1], v_centre[1] + rt * arm[0], 0.0])
-        d = fair[:2] - anchor[:2]
-        xf = float(np.hypot(*d))
-        e = d / xf if xf > 0 else np.array([1.0, 0.0])
-        sh, zh = shape(int(cat.profile[i]), cat.HF[i], cat.VF[i], cat.HA[i], cat.VA[i],
-                       cat.LBot[i], a["L"][i], a["ea"][i], a["w"][i], a["cb"][i], xf,
-                       fair[2] - anchor[2])
-        pts = np.column_stack([anchor[0] + sh * e[0], anchor[1] + sh * e[1], anchor[2] + zh])
-        lt = line.line_type
-        f = line_drag(pts, float(cat.LBot[i]), vel_f, lt.d_vol, lt.cd_normal, lt.cd_axial,
-                      ms.rho)
+        f = _drag_of_line(ms, a, i, fair, vel_f, cat, i, float(cat.LBot[i]))
         force += f[:2]
         moment += arm[0] * f[1] - arm[1] * f[0]
     bx, by = c * force[0] + s * force[1], -s * force[0] + c * force[1]
@@ -130,7 +106,6 @@ def line_drag6(ms, q, nu, share: float = 1.0) -> np.ndarray:
     as straight chords, as :func:`system_drag`).
     """
     from ..physics.catenary import catenary
-    from ..physics.catenary_shape import shape
     from .statics6 import rotation
 
     a = ms.arrays()
@@ -140,27 +115,40 @@ def line_drag6(ms, q, nu, share: float = 1.0) -> np.ndarray:
     c, s = np.cos(q[5]), np.sin(q[5])
     rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
     vel = rz @ nu[:3] + np.cross(rz @ nu[3:], arm)  # (lines, 3) through the water
-    d = pos[:, :2] - a["anchor"][:, :2]
-    xf = np.hypot(d[:, 0], d[:, 1])
+    xf = np.hypot(*(pos[:, :2] - a["anchor"][:, :2]).T)
     zf = pos[:, 2] - a["anchor"][:, 2]
     one = np.flatnonzero(~a["multi"])
     cat = catenary(xf[one], zf[one], a["L"][one], a["ea"][one], a["w"][one], a["cb"][one],
                    names=a["names"][one])
     out = np.zeros(6)
     for i, line in enumerate(ms.lines):
-        e = d[i] / xf[i] if xf[i] > 0 else np.array([1.0, 0.0])
-        if line.segments is None:
-            j = int(np.searchsorted(one, i))
-            sh, zh = shape(int(cat.profile[j]), cat.HF[j], cat.VF[j], cat.HA[j], cat.VA[j],
-                           cat.LBot[j], a["L"][i], a["ea"][i], a["w"][i], a["cb"][i],
-                           xf[i], zf[i])
-            bottom = float(cat.LBot[j])
-        else:
-            sh, zh, bottom = np.linspace(0.0, xf[i], 30), np.linspace(0.0, zf[i], 30), 0.0
-        anchor = a["anchor"][i]
-        pts = np.column_stack([anchor[0] + sh * e[0], anchor[1] + sh * e[1], anchor[2] + zh])
-        lt = line.line_type
-        f = line_drag(pts, bottom, vel[i], lt.d_vol, lt.cd_normal, lt.cd_axial, ms.rho, share)
+        j = int(np.searchsorted(one, i))
+        single = line.segments is None
+        f = _drag_of_line(ms, a, i, pos[i], vel[i], cat if single else None, j,
+                          float(cat.LBot[j]) if single else 0.0, share)
         out[:3] += f
         out[3:] += np.cross(arm[i], f)
     return out
+
+
+def _drag_of_line(ms, a: dict, i: int, fair: np.ndarray, velocity: np.ndarray, cat,
+                  j: int, bottom: float, share: float = 1.0) -> np.ndarray:
+    """:func:`line_drag` [N] (x, y, z) of line ``i`` (``a`` = ``ms.arrays()``) with its
+    fairlead at ``fair`` (earth [m]) moving at ``velocity`` through the water [m/s]: its
+    shape the catenary of row ``j`` of ``cat`` (None: the straight chord, as for a
+    multi-segment line), ``bottom`` its length on the seabed [m]."""
+    from ..physics.catenary_shape import shape
+
+    anchor = a["anchor"][i]
+    d = fair[:2] - anchor[:2]
+    xf, zf = float(np.hypot(*d)), float(fair[2] - anchor[2])
+    e = d / xf if xf > 0 else np.array([1.0, 0.0])
+    if cat is None:
+        sh, zh = np.linspace(0.0, xf, 30), np.linspace(0.0, zf, 30)
+    else:
+        sh, zh = shape(int(cat.profile[j]), cat.HF[j], cat.VF[j], cat.HA[j], cat.VA[j],
+                       cat.LBot[j], a["L"][i], a["ea"][i], a["w"][i], a["cb"][i], xf, zf)
+    pts = np.column_stack([anchor[0] + sh * e[0], anchor[1] + sh * e[1], anchor[2] + zh])
+    lt = ms.lines[i].line_type
+    return line_drag(pts, bottom, velocity, lt.d_vol, lt.cd_normal, lt.cd_axial, ms.rho,
+                     share)

@@ -41,16 +41,14 @@ class MultiSegmentResult:
         return float(sum(float(s.LBot) for s in self.segments))
 
 
-def _segment_forces(types, lengths, pts, depth, friction, rho, g):
-    """End forces of every segment between consecutive points (s, z): one vectorised
+def _segment_forces(p: _Problem, u: np.ndarray) -> list:
+    """End forces of every segment at connector positions ``u`` (2 n): one vectorised
     :func:`catenary` call for all segments, as (result of segment k, sign of its span)."""
-    pts = np.asarray(pts, float)
+    pts = np.array([p.ends[0], *map(tuple, u.reshape(-1, 2)), p.ends[1]], float)
     dx = np.diff(pts[:, 0])
-    h = pts[:-1, 1] + depth
-    cb = np.where(h <= 1e-9, friction, -h)
-    ea = np.array([lt.ea for lt in types], float)
-    w = np.array([lt.weight_in_water(rho, g) for lt in types], float)
-    res = catenary(np.abs(dx), np.diff(pts[:, 1]), np.asarray(lengths, float), ea, w, cb)
+    h = pts[:-1, 1] + p.depth
+    cb = np.where(h <= 1e-9, p.friction, -h)
+    res = catenary(np.abs(dx), np.diff(pts[:, 1]), p.lengths, p.ea, p.w, cb)
     sign = np.where(dx >= 0, 1.0, -1.0)
     return [(_Segment(res, k), float(sign[k])) for k in range(dx.size)]
 
@@ -70,36 +68,21 @@ class _Segment:
 
 
 class _Problem:
+    """A line's arrays: per segment unstretched length [m], EA [N], weight in water
+    [N/m]; per connector its net weight [N]; the ends (s, z) [m] and the force scale."""
+
     def __init__(self, segs, conns, depth, friction, rho, g, xf, z_anchor, z_fair):
-        self.types = [s.line_type for s in segs]
-        self.lengths = [s.length for s in segs]
-        self.weights = np.array([c.net_weight(rho, g) for c in conns])
-        self.depth, self.friction, self.rho, self.g = depth, friction, rho, g
+        self.lengths = np.array([s.length for s in segs], float)
+        self.ea = np.array([s.line_type.ea for s in segs], float)
+        self.w = np.array([s.line_type.weight_in_water(rho, g) for s in segs], float)
+        self.weights = np.array([c.net_weight(rho, g) for c in conns], float)
+        self.depth, self.friction = depth, friction
         self.ends = ((0.0, z_anchor), (xf, z_fair))
-        self.scale = max(sum(abs(t.weight_in_water(rho, g)) * L for t, L in
-                             zip(self.types, self.lengths, strict=True)), 1.0)
-
-    def points(self, u):
-        nodes = u.reshape(-1, 2)
-        return [self.ends[0], *map(tuple, nodes), self.ends[1]]
-
-    def residual(self, u, grounded):
-        pts = self.points(u)
-        segs = _segment_forces(self.types, self.lengths, pts, self.depth, self.friction,
-                               self.rho, self.g)
-        r = np.zeros((len(pts) - 2, 2))
-        for j in range(len(pts) - 2):
-            below, sgn_b = segs[j]
-            above, sgn_a = segs[j + 1]
-            r[j, 0] = -float(below.HF) * sgn_b + float(above.HA) * sgn_a
-            r[j, 1] = -float(below.VF) + float(above.VA) - self.weights[j]
-        r[grounded, 1] = 0.0  # the seabed carries the vertical balance
-        return r.ravel() / self.scale, segs
+        self.scale = max(float(np.sum(np.abs(self.w) * self.lengths)), 1.0)
 
 
 def _initial(p: _Problem, n_nodes: int) -> np.ndarray:
-    total = sum(p.lengths)
-    frac = np.cumsum(p.lengths)[:-1] / total
+    frac = np.cumsum(p.lengths)[:-1] / np.sum(p.lengths)
     (s0, z0), (s1, z1) = p.ends
     u = np.column_stack([s0 + frac * (s1 - s0), z0 + frac * (z1 - z0)])
     return u.ravel()
@@ -131,17 +114,14 @@ def solve_multisegment(segments, connectors, xf: float, z_anchor: float, z_fair:
 def _kernel_solve(p: _Problem, u: np.ndarray, grounded: np.ndarray, seg: np.ndarray) -> int:
     """:func:`moorsim.lines.multiseg_kernel.solve` on the problem's arrays."""
     (sa, za), (sb, zb) = p.ends
-    return kernel.solve(u, np.array([sa, za, sb, zb], float),
-                        np.asarray(p.lengths, float),
-                        np.array([t.ea for t in p.types], float),
-                        np.array([t.weight_in_water(p.rho, p.g) for t in p.types], float),
+    return kernel.solve(u, np.array([sa, za, sb, zb], float), p.lengths, p.ea, p.w,
                         p.weights, float(p.depth), float(p.friction), float(p.scale),
                         grounded, seg)
 
 
 def _result(p: _Problem, u: np.ndarray, grounded: np.ndarray) -> MultiSegmentResult:
     """The solved line: the segments' catenaries at the connector positions ``u``."""
-    _, segs = p.residual(u, grounded)
+    segs = _segment_forces(p, u)
     first, last = segs[0][0], segs[-1][0]
     return MultiSegmentResult(float(last.HF), float(last.VF), float(first.HA),
                               float(first.VA), u.reshape(-1, 2).copy(),

@@ -56,7 +56,11 @@ def _check(name: str, bad: np.ndarray, values: np.ndarray, allowed: str, names) 
 
 
 def validate(xf, zf, length, ea, w, cb, names=None) -> None:
-    """One clear error for the first invalid line (1-D arrays); ``names`` labels lines."""
+    """One clear error for the first invalid line (1-D arrays); ``names`` labels lines.
+    Valid input passes one combined check (:func:`_valid`); the checks one by one run
+    only to name what is wrong."""
+    if _valid(xf, zf, length, ea, w, cb):
+        return
     for name, arr in (("xf", xf), ("zf", zf), ("length", length), ("ea", ea), ("w", w),
                       ("cb", cb)):
         _check(name, ~np.isfinite(arr), arr, "give a finite number", names)
@@ -85,9 +89,8 @@ def catenary(xf, zf, length, ea, w, cb=0.0, names=None) -> CatenaryResult:
                                    (xf, zf, length, ea, w, cb)))
     shape = arrays[0].shape
     flat = [np.ascontiguousarray(a).ravel() for a in arrays]
-    if not _valid(*flat):  # the full check only to name what is wrong
-        validate(*flat, names=None if names is None else np.ravel(np.broadcast_to(
-            np.asarray(names), shape)))
+    validate(*flat, names=None if names is None else np.ravel(np.broadcast_to(
+        np.asarray(names), shape)))
     n = flat[0].size
     res = np.empty((n, 5))
     k = np.empty((n, 2, 2))

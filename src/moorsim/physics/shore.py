@@ -52,27 +52,10 @@ def curve_tension(x: float, k: int, ckind, cx, ct, cn, cc) -> float:
 
 
 @numba.njit(cache=True, inline="always")
-def curve_slope(x: float, k: int, ckind, cx, ct, cn, cc) -> float:
-    """dT/dx [N/m] of bank curve ``k`` at elongation ``x`` [m] (0 for x <= 0; a table's
-    segment slope, its last segment extended)."""
-    if x <= 0.0:
-        return 0.0
-    if ckind[k] == 0:
-        acc = 0.0
-        for d in range(cc.shape[1] - 1, -1, -1):  # sum (d + 1) c_d x^d, Horner
-            acc = acc * x + (d + 1) * cc[k, d]
-        return acc
-    n = cn[k]
-    i = 1
-    while i < n - 1 and x > cx[k, i]:
-        i += 1
-    return (ct[k, i] - ct[k, i - 1]) / (cx[k, i] - cx[k, i - 1])
-
-
-@numba.njit(cache=True, inline="always")
 def curve_both(x: float, k: int, ckind, cx, ct, cn, cc) -> tuple[float, float]:
-    """(tension [N], dT/dx [N/m]) of bank curve ``k`` at ``x`` [m] in one pass: as
-    :func:`curve_tension` and :func:`curve_slope`."""
+    """(tension [N], dT/dx [N/m]) of bank curve ``k`` at ``x`` [m] in one pass: the
+    tension of :func:`curve_tension` and its slope (0 for x <= 0; a table's segment
+    slope, its last segment extended)."""
     if x <= 0.0:
         return 0.0, 0.0
     if ckind[k] == 0:
