@@ -5,6 +5,8 @@ MoorPy converges, zero moorsim failures. MoorPy (PyPI ``moorpy==1.3.0``, the ``b
 extra) is called once per line, as a user of it would; moorsim takes one batched call.
 
     .venv/bin/pip install -e ".[bench]" && .venv/bin/python benchmarks/catenary_vs_moorpy.py
+
+``--smoke``: 200 lines.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import time
 import warnings
 
 import numpy as np
+from _timing import require_peer, smoke_args
 
 from moorsim import catenary
 from moorsim.physics.catenary import CatenaryResult, closure
@@ -25,15 +28,11 @@ N = 10_000
 
 
 def _moorpy():
-    try:
-        from moorpy.Catenary import catenary as mp_catenary
-    except ImportError:
-        sys.exit("MoorPy is not installed: pip install -e '.[bench]' (moorpy==1.3.0)")
-    return mp_catenary
+    return require_peer("moorpy.Catenary", "MoorPy",
+                        "pip install -e '.[bench]' (moorpy==1.3.0)").catenary
 
 
-def run_moorpy(lines: dict[str, np.ndarray]):
-    mp = _moorpy()
+def run_moorpy(lines: dict[str, np.ndarray], mp):
     n = lines["xf"].size
     hf, vf, ok = np.full(n, np.nan), np.full(n, np.nan), np.zeros(n, bool)
     va, lbot = np.full(n, np.nan), np.full(n, np.nan)
@@ -52,15 +51,16 @@ def run_moorpy(lines: dict[str, np.ndarray]):
     return time.perf_counter() - t0, hf, vf, va, lbot, ok
 
 
-def main() -> int:
-    lines = random_lines(N, seed=1)
+def main(n: int) -> int:
+    mp = _moorpy()  # before anything is timed: without the peer there is nothing to compare
+    lines = random_lines(n, seed=1)
     catenary(1.0, 1.0, 2.0, 1e9, 100.0)  # compile (cached on disk after the first run)
     t0 = time.perf_counter()
     ours = catenary(**lines)
     t_ours = time.perf_counter() - t0
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # MoorPy's own numpy warnings on hard lines
-        t_mp, hf, vf, va, lbot, ok = run_moorpy(lines)
+        t_mp, hf, vf, va, lbot, ok = run_moorpy(lines, mp)
     scale = np.maximum(ours.fairlead_tension, 1e-9)
     diff = np.maximum(np.abs(ours.HF - hf), np.abs(ours.VF - vf)) / scale
     agree = ok & (diff <= 1e-6)
@@ -81,9 +81,9 @@ def main() -> int:
     miss = np.maximum(np.abs(xs - lines["xf"]), np.abs(zs - lines["zf"])) / lines["length"]
     open_span = rest & ~(miss <= 1e-6)
     wrong = unbalanced | below | floating | open_span
-    print(f"lines: {N} random physical lines (seed 1), every profile")
-    print(f"moorsim: {t_ours * 1e3:9.2f} ms  ({t_ours / N * 1e6:7.3f} us/line), failures: 0")
-    print(f"MoorPy : {t_mp * 1e3:9.2f} ms  ({t_mp / N * 1e6:7.3f} us/line), "
+    print(f"lines: {n} random physical lines (seed 1), every profile")
+    print(f"moorsim: {t_ours * 1e3:9.2f} ms  ({t_ours / n * 1e6:7.3f} us/line), failures: 0")
+    print(f"MoorPy : {t_mp * 1e3:9.2f} ms  ({t_mp / n * 1e6:7.3f} us/line), "
           f"not converged: {int((~ok).sum())}")
     print(f"speed-up per line: {t_mp / t_ours:.0f}x (target >= 100x)")
     print(f"agreement where MoorPy converged: {int(agree.sum())}/{int(ok.sum())} within 1e-6 "
@@ -105,4 +105,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(200 if smoke_args()[0] else N))

@@ -8,6 +8,9 @@ Targets (issue 5): the boundaries agree within one grid spacing; continuation at
 workers for a small grid.
 
     .venv/bin/python benchmarks/chart.py [n_grid] [pretension_%ABS]
+
+``--smoke``: a small box with the pitchfork locus alone (not warmed), a 4 x 4 grid, a
+3 x 3 sweep and Dask workers in this process (threads).
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from _timing import smoke_args
 
 from moorsim import api
 from moorsim.analysis.bifurcation_loci import loci as trace_loci
@@ -26,6 +30,7 @@ from moorsim.analysis.chart import chart_grid
 CASE = "garzarios1997-fpso"
 KEYS = ("turret.x_L", "depth_m")
 BOX = ((0.30, 0.50), (400.0, 2000.0))
+SMOKE_BOX = ((0.34, 0.36), (1200.0, 2000.0))  # the pitchfork locus only
 
 
 def _segment_distance(q: np.ndarray, pts: np.ndarray) -> float:
@@ -38,12 +43,12 @@ def _segment_distance(q: np.ndarray, pts: np.ndarray) -> float:
     return float(np.min(np.hypot(*(pts[:-1] + s[:, None] * d - q).T)))
 
 
-def agreement(grid, loci, n: int) -> tuple[float, float, int]:
+def agreement(grid, loci, n: int, box=BOX) -> tuple[float, float, int]:
     """Worst distance, in grid spacings, from each label change of the grid (midpoint of
     two neighbouring cells with different regions) to the nearest locus, and from each
     locus point inside the box to the nearest label change; and the number of changes."""
-    lo, span = np.array([BOX[0][0], BOX[1][0]]), np.array([BOX[0][1] - BOX[0][0],
-                                                           BOX[1][1] - BOX[1][0]])
+    lo, span = np.array([box[0][0], box[1][0]]), np.array([box[0][1] - box[0][0],
+                                                           box[1][1] - box[1][0]])
     curves = [(lc.points - lo) / span for lc in loci]
     xs = (grid[KEYS[0]].values - lo[0]) / span[0]
     hs = (grid[KEYS[1]].values - lo[1]) / span[1]
@@ -63,16 +68,17 @@ def agreement(grid, loci, n: int) -> tuple[float, float, int]:
     return to_locus / spacing, to_grid / spacing, len(mids)
 
 
-def main(n: int, pretension: float) -> int:
+def main(n: int, pretension: float, box=BOX, n_sweep: int = 20, smoke: bool = False) -> int:
     system = api.load(CASE, [f"legs.pretension.percent_mbl={pretension!r}"]).system
-    trace_loci(system, KEYS, BOX)  # warm the compiled kernels and imports
+    if not smoke:
+        trace_loci(system, KEYS, box)  # warm the compiled kernels and imports
     t0 = time.perf_counter()
-    loci = trace_loci(system, KEYS, BOX)
+    loci = trace_loci(system, KEYS, box)
     t_cont = time.perf_counter() - t0
     t0 = time.perf_counter()
-    grid = chart_grid(system, KEYS, np.linspace(*BOX[0], n), np.linspace(*BOX[1], n))
+    grid = chart_grid(system, KEYS, np.linspace(*box[0], n), np.linspace(*box[1], n))
     t_grid = time.perf_counter() - t0
-    worst_grid, worst_locus, changes = agreement(grid, loci, n)
+    worst_grid, worst_locus, changes = agreement(grid, loci, n, box)
     kinds = ", ".join(f"{lc.kind} ({len(lc.points)} points)" for lc in loci)
     found = ", ".join(sorted({str(r) for r in grid.region.values.ravel()}))
     print(f"pretension {pretension:g} % ABS: loci {kinds}; grid regions {found}")
@@ -81,13 +87,14 @@ def main(n: int, pretension: float) -> int:
     print(f"boundary agreement: {changes} grid label changes, worst {worst_grid:.2f} grid "
           f"spacings from a locus; locus points at most {worst_locus:.2f} spacings from a "
           "label change (target <= 1)")
-    sweep_throughput()
+    sweep_throughput(n_sweep, processes=not smoke)
     return 0
 
 
-def sweep_throughput(n: int = 20) -> None:
+def sweep_throughput(n: int = 20, processes: bool = True) -> None:
     """Points per second of a sweep in-process and on 1 and 2 Dask workers (the workers
-    warmed by a first small sweep), and the parallel efficiency on 2."""
+    warmed by a first small sweep; worker processes, or threads of this process), and the
+    parallel efficiency on 2."""
     from distributed import Client, LocalCluster
 
     from moorsim.analysis.sweep import sweep
@@ -103,7 +110,7 @@ def sweep_throughput(n: int = 20) -> None:
         sweep(system, params, Path(tmp) / "local.nc")
         rates[0] = points / (time.perf_counter() - t0)
         for workers in (1, 2):
-            with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+            with LocalCluster(n_workers=workers, threads_per_worker=1, processes=processes,
                               dashboard_address=None) as cluster, Client(cluster) as client:
                 sweep(system, warm, Path(tmp) / f"warm{workers}.nc", scheduler=client)
                 t0 = time.perf_counter()
@@ -115,5 +122,7 @@ def sweep_throughput(n: int = 20) -> None:
 
 
 if __name__ == "__main__":
-    args = sys.argv[1:]
-    sys.exit(main(int(args[0]) if args else 100, float(args[1]) if len(args) > 1 else 1.0))
+    smoke, args = smoke_args()
+    pretension = float(args[1]) if len(args) > 1 else 1.0
+    sys.exit(main(4, pretension, SMOKE_BOX, 3, smoke=True) if smoke else
+             main(int(args[0]) if args else 100, pretension))

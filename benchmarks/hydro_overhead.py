@@ -8,6 +8,8 @@ the cached rerun.
 Target (issue 4): moorsim's overhead at most 10 %.
 
     .venv/bin/python benchmarks/hydro_overhead.py [n_frequencies]
+
+``--smoke``: 1 frequency (0.3 rad/s), one heading, 4 m panels, one run each.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import time
 import capytaine as cpt
 import numpy as np
 import xarray as xr
+from _timing import smoke_args
 
 from moorsim.hydro import hulls, panel
 
@@ -48,15 +51,18 @@ def ours(mesh, omega, beta, depth: float, cache_dir, cache: bool) -> tuple[float
 REPEATS = 3
 
 
-def main(n: int) -> int:
+def main(n: int, smoke: bool = False) -> int:
     omega = np.linspace(0.3, 1.5, n)
-    beta = np.radians([180.0, 135.0, 90.0])
-    mesh = hulls.box_barge(40.0, 10.0, 4.0, omega_max=1.5)
-    print(f"box barge 40 x 10 x 4 m, {mesh.nb_faces} panels, {n} frequencies, 3 headings")
+    beta = np.radians([180.0] if smoke else [180.0, 135.0, 90.0])
+    mesh = (hulls.box_barge(40.0, 10.0, 4.0, panel_size=4.0) if smoke else
+            hulls.box_barge(40.0, 10.0, 4.0, omega_max=1.5))
+    repeats = 1 if smoke else REPEATS
+    print(f"box barge 40 x 10 x 4 m, {mesh.nb_faces} panels, {n} frequencies, "
+          f"{beta.size} headings")
     for depth in (np.inf, 30.0):
         bare(mesh, omega[:1], beta[:1], depth)  # warm tabulations and imports
         bare_runs, our_runs = [], []
-        for _ in range(REPEATS):  # interleaved, best of each: the machine's noise is ~10 %
+        for _ in range(repeats):  # interleaved, best of each: the machine's noise is ~10 %
             bare_runs.append(bare(mesh, omega, beta, depth))
             with tempfile.TemporaryDirectory() as tmp:
                 our_runs.append(ours(mesh, omega, beta, depth, tmp, cache=True))
@@ -74,4 +80,5 @@ def main(n: int) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(int(sys.argv[1]) if len(sys.argv) > 1 else 10))
+    smoke, args = smoke_args()
+    sys.exit(main(1, smoke=True) if smoke else main(int(args[0]) if args else 10))

@@ -23,7 +23,9 @@ The machine may be shared: the load average is printed beside the numbers, and t
 real-time factors by this process's CPU time (which leaves out the waiting for a core)
 beside the wall-clock ones.
 
-    .venv/bin/python benchmarks/jetty_storm.py
+    .venv/bin/python benchmarks/jetty_storm.py [--smoke]
+
+``--smoke``: 30 s instead of 3 hours, 2 s of MoorDyn, each timed once, nothing warmed.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ import os
 import time
 
 import numpy as np
+from _timing import require_peer, smoke_args
 
 from moorsim import api
 from moorsim.analysis.simulate import simulate
@@ -61,46 +64,49 @@ def timed(job, repeat: int = 1, label: str = ""):
     return out, best
 
 
-def compare(quasi, dynamic) -> None:
+def compare(quasi, dynamic, short: float = SHORT) -> None:
     """Sway, roll and the largest jetty tension of both runs over the first ``SHORT``."""
-    keep = quasi.time.values <= SHORT
+    keep = quasi.time.values <= short
     for name in ("y", "roll"):
         a, b = quasi[name].values[keep].std(), dynamic[name].values.std()
-        print(f"std {name:4s} 0-{SHORT:.0f} s: quasi-static {a:.5g}, MoorDyn {b:.5g}")
+        print(f"std {name:4s} 0-{short:.0f} s: quasi-static {a:.5g}, MoorDyn {b:.5g}")
     a = quasi.jetty_tension.values[:, keep].max()
     b = dynamic.jetty_tension.values.max()
-    print(f"largest jetty tension 0-{SHORT:.0f} s: quasi-static {a:.4g} N, MoorDyn {b:.4g} N")
+    print(f"largest jetty tension 0-{short:.0f} s: quasi-static {a:.4g} N, MoorDyn {b:.4g} N")
 
 
-def main() -> None:
+def main(smoke: bool = False) -> None:
+    require_peer("moordyn", "MoorDyn", "pip install -e '.[dynamic]' (moordyn==2.3.8)")
+    t_end, short, repeat = (30.0, 2.0, 1) if smoke else (T_END, SHORT, REPEAT)
     system = api.load(CASE, overrides=SEA).system
     y0 = np.zeros(len(system.state_names))
     print(f"case {CASE}: {system.case.waves.omega.size} components, "
           f"{len(system.state_names)} states, RK4 at {system.case.simulation.output_step_s} s;"
           f" load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    simulate(system, t_end_s=20.0)  # compiles or loads the cached kernels
-    quasi, t_sim = timed(lambda: simulate(system, t_end_s=T_END), REPEAT, "quasi")
+    if not smoke:
+        simulate(system, t_end_s=20.0)  # compiles or loads the cached kernels
+    quasi, t_sim = timed(lambda: simulate(system, t_end_s=t_end), repeat, "quasi")
     step = system.stepper("RK4")
     h = system.case.simulation.output_step_s
-    _, t_int = timed(lambda: step(0.0, y0, h, int(round(T_END / h))), REPEAT, "sweep")
+    _, t_int = timed(lambda: step(0.0, y0, h, int(round(t_end / h))), repeat, "sweep")
     dyn_system = api.load(CASE, overrides=MOORDYN).system
-    dynamic, t_md = timed(lambda: simulate(dyn_system, t_end_s=SHORT), 1, "moordyn")
-    t_md_3h = t_md * T_END / SHORT
-    rows = [("moorsim simulate, quasi-static lines", t_sim, T_END),
-            ("  integration alone (compiled sweep)", t_int, T_END),
-            (f"MoorDyn-coupled simulate ({SHORT:.0f} s, scaled)", t_md_3h, T_END)]
+    dynamic, t_md = timed(lambda: simulate(dyn_system, t_end_s=short), 1, "moordyn")
+    t_md_end = t_md * t_end / short
+    rows = [("moorsim simulate, quasi-static lines", t_sim, t_end),
+            ("  integration alone (compiled sweep)", t_int, t_end),
+            (f"MoorDyn-coupled simulate ({short:.0f} s, scaled)", t_md_end, t_end)]
     print(f"\n{'variant':46s} {'wall [s]':>9s} {'record [s]':>10s} {'x real time':>12s}")
     for name, wall, rec in rows:
         print(f"{name:46s} {wall:9.3f} {rec:10.0f} {rec / wall:12.0f}")
-    print(f"\nquasi-static: {T_END / t_sim:.0f}x real time (target >= 5000x); "
-          f"MoorDyn-coupled: {T_END / t_md_3h:.1f}x real time (measured over {SHORT:.0f} s "
-          f"and scaled to 3 h); quasi-static / MoorDyn cost ratio {t_md_3h / t_sim:.0f}x; "
-          f"load average now {os.getloadavg()[0]:.1f}")
+    print(f"\nquasi-static: {t_end / t_sim:.0f}x real time (target >= 5000x); "
+          f"MoorDyn-coupled: {t_end / t_md_end:.1f}x real time (measured over {short:.0f} s "
+          f"and scaled to {t_end:.0f} s); quasi-static / MoorDyn cost ratio "
+          f"{t_md_end / t_sim:.0f}x; load average now {os.getloadavg()[0]:.1f}")
     print(f"by this process's CPU time (no waiting for a core): quasi-static "
-          f"{T_END / CPU['quasi']:.0f}x, its sweep {T_END / CPU['sweep']:.0f}x, MoorDyn-"
-          f"coupled {SHORT / CPU['moordyn']:.1f}x real time")
-    compare(quasi, dynamic)
+          f"{t_end / CPU['quasi']:.0f}x, its sweep {t_end / CPU['sweep']:.0f}x, MoorDyn-"
+          f"coupled {short / CPU['moordyn']:.1f}x real time")
+    compare(quasi, dynamic, short)
 
 
 if __name__ == "__main__":
-    main()
+    main(smoke_args()[0])

@@ -7,6 +7,8 @@ same steady load, from the same start. MoorPy's line and solver tolerances are t
 (1e-10 m) so that both codes solve to the same accuracy.
 
     .venv/bin/pip install -e ".[bench]" && .venv/bin/python benchmarks/statics_vs_moorpy.py
+
+``--smoke``: each code timed over a few solves.
 """
 
 from __future__ import annotations
@@ -16,17 +18,14 @@ import io
 import sys
 
 import numpy as np
-from _timing import median_time
+from _timing import median_time, require_peer, smoke_args
 
 from moorsim.lines.linetypes import line_type
-from moorsim.lines.system import (
-    MooringLine,
-    MooringSystem,
-    Turret,
-    solve_statics,
-)
+from moorsim.lines.system import solve_statics
+from moorsim.model.lines import MooringLine, MooringSystem, Turret
 
 DEPTH, LOAD = 200.0, (2.0e5, 3.0e4, 1.0e6)
+INSTALL = "pip install -e '.[bench]' (moorpy==1.3.0)"
 
 
 def spread() -> MooringSystem:
@@ -51,11 +50,8 @@ def turret() -> MooringSystem:
 
 def moorpy_system(ms: MooringSystem):
     """The same vessel in MoorPy: a body free in surge, sway and yaw."""
-    try:
-        import moorpy
-        import moorpy.line
-    except ImportError:
-        sys.exit("MoorPy is not installed: pip install -e '.[bench]' (moorpy==1.3.0)")
+    moorpy = require_peer("moorpy", "MoorPy", INSTALL)
+    require_peer("moorpy.line", "MoorPy", INSTALL)
     moorpy.line.Line.staticSolve.__defaults__ = (False, 1e-10, 0)  # tight catenary closure
     mp = moorpy.System(depth=ms.depth, rho=ms.rho, g=ms.g)
     body = mp.addBody(0, np.zeros(6), DOFs=[0, 1, 5], f6Ext=np.array([*LOAD[:2], 0, 0, 0,
@@ -75,11 +71,11 @@ def moorpy_system(ms: MooringSystem):
     return mp, body
 
 
-def compare(name: str, ms: MooringSystem) -> tuple[float, float]:
+def compare(name: str, ms: MooringSystem, repeat: tuple[int, int]) -> tuple[float, float]:
     q0 = np.zeros(3)  # the same start for both codes: at the origin, heading 0
     solve_statics(ms, LOAD, q0)  # warm the compiled kernels
     ours = solve_statics(ms, LOAD, q0)
-    t_ours = median_time(lambda: solve_statics(ms, LOAD, q0), 200)
+    t_ours = median_time(lambda: solve_statics(ms, LOAD, q0), repeat[0])
     mp, body = moorpy_system(ms)
 
     def run_moorpy():
@@ -87,7 +83,7 @@ def compare(name: str, ms: MooringSystem) -> tuple[float, float]:
         with contextlib.redirect_stdout(io.StringIO()):  # MoorPy prints its iterations
             mp.solveEquilibrium(tol=1e-10, maxIter=500)
 
-    t_mp = median_time(run_moorpy, 5)
+    t_mp = median_time(run_moorpy, repeat[1])
     theirs = body.r6[[0, 1, 5]]
     dpos = np.abs(ours.q[:2] - theirs[:2]).max()
     print(f"{name:8s} moorsim {t_ours * 1e3:8.3f} ms ({ours.iterations} Newton steps)   "
@@ -98,12 +94,14 @@ def compare(name: str, ms: MooringSystem) -> tuple[float, float]:
     return t_mp / t_ours, dpos
 
 
-def main() -> int:
-    results = [compare("spread", spread()), compare("turret", turret())]
+def main(smoke: bool) -> int:
+    require_peer("moorpy", "MoorPy", INSTALL)  # before anything is timed
+    repeat = (5, 1) if smoke else (200, 5)
+    results = [compare("spread", spread(), repeat), compare("turret", turret(), repeat)]
     ok = all(r >= 20 and d <= 1e-6 for r, d in results)
     print("targets met" if ok else "targets MISSED")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(smoke_args()[0]))

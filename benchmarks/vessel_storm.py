@@ -22,7 +22,10 @@ Printed, each measured in this run (moorsim, its integration and the floor: best
 The 0.25 s step is justified in the same run: the standard deviations of surge, heave
 and pitch over 1,200 s at 0.25 s and at 0.05 s are printed side by side.
 
-    .venv/bin/python benchmarks/vessel_storm.py
+    .venv/bin/python benchmarks/vessel_storm.py [--smoke]
+
+``--smoke``: 20 components, 30 s instead of 3 hours, 10 s for the variants and 12 s for
+the step check, each timed once, nothing warmed.
 """
 
 from __future__ import annotations
@@ -36,6 +39,7 @@ from pathlib import Path
 import numba
 import numpy as np
 import yaml
+from _timing import smoke_args
 from scipy.integrate import solve_ivp
 
 import moorsim.cases
@@ -47,8 +51,11 @@ from moorsim.lines.loads6_kernel import loads6
 from moorsim.numerics.memory import _history_sum
 from moorsim.system.vessel import VesselSystem
 
-STEP, T_END, SHORT = 0.25, 10800.0, 600.0
-REPEAT = 3  # best of: moorsim, its integration and the floor
+SMOKE = smoke_args()[0]
+STEP, T_END, SHORT = 0.25, 30.0 if SMOKE else 10800.0, 10.0 if SMOKE else 600.0
+REPEAT = 1 if SMOKE else 3  # best of: moorsim, its integration and the floor
+COMPONENTS = 20 if SMOKE else 200
+SETTLE, CHECK = (2.0, 12.0) if SMOKE else (100.0, 1200.0)  # std after SETTLE; step check
 DATA = Path(moorsim.cases.__file__).parent / "data" / "iea15-semi"
 
 
@@ -65,7 +72,7 @@ def storm_case(directory: Path) -> Path:
                       "anchor_m": [837.6 * math.cos(a), 837.6 * math.sin(a), -200.0],
                       "fairlead_m": [58.0 * math.cos(a), 58.0 * math.sin(a), -14.0]})
     raw["mooring"]["lines"] = lines
-    raw["waves"]["n_components"] = 200
+    raw["waves"]["n_components"] = COMPONENTS
     raw["simulation"].update({"t_end_s": T_END, "output_step_s": 0.5,
                               "time_step_s": STEP})
     path = directory / "storm.yaml"
@@ -104,15 +111,29 @@ def floor(system: VesselSystem, velocities: np.ndarray) -> float:
     return timed(lambda: _convolution_only(kh, velocities, STEP), REPEAT)[1]
 
 
+def _parts(system: VesselSystem):
+    """(radiation state space, excitation table (n, n_heading, 6) at the components'
+    frequencies, its headings [rad], trim (6,)) of the system's frozen data."""
+    terms = getattr(system, "terms", None)
+    if terms is None:  # a System before the load terms
+        return system._ss, system._xc, system._table.heading, system._trim
+    from moorsim.system.terms.radiation import StateSpaceRadiation
+    from moorsim.system.terms.waves import WaveExcitation
+
+    excitation = terms.find(WaveExcitation)
+    return (terms.find(StateSpaceRadiation).ss, excitation.xc, excitation.table.heading,
+            system.trim)
+
+
 def by_hand(system: VesselSystem):
     """The same equations as a user would write them for ``solve_ivp``."""
-    case, body, ss = system.case, system.case.body, system._ss
-    w, table = case.waves, system._xc
+    ss, table, heading, trim = _parts(system)
+    case, body, w = system.case, system.case.body, system.case.waves
     a = case.mooring.arrays()
     minv = np.linalg.inv(body.rigid_mass() + body.added_mass_inf())
     c_hyd, m = np.asarray(body.hydrostatics, float), body.mass_kg
     cb, sb = np.cos(w.direction), np.sin(w.direction)
-    heading, rows, lines = system._table.heading, np.arange(w.omega.size), np.empty(6)
+    rows, lines = np.arange(w.omega.size), np.empty(6)
 
     def rhs(t, y):
         pos, nu, z = y[:6], y[6:12], y[12:]
@@ -123,7 +144,7 @@ def by_hand(system: VesselSystem):
         ph = w.phase + w.wavenumber * (pos[0] * cb + pos[1] * sb) - w.omega * t
         f = ramp * np.real(np.sum(x * (w.amplitude * np.exp(1j * ph))[:, None], axis=0))
         loads6(pos, a["fair"], a["anchor"], a["L"], a["ea"], a["w"], a["cb"], lines)
-        e = lines + system._trim
+        e = lines + trim
         c, s = np.cos(psi), np.sin(psi)
         f += np.array([c * e[0] + s * e[1], -s * e[0] + c * e[1], e[2],
                        c * e[3] + s * e[4], -s * e[3] + c * e[4], e[5]])
@@ -142,7 +163,8 @@ def main() -> None:
     system = loaded.system
     print(f"case: 8 legs, {system.case.waves.omega.size} components, "
           f"{len(system.state_names)} states; load (database cached) {t_load:.2f} s")
-    simulate(system, t_end_s=20.0)  # compiles or loads the cached kernels
+    if not SMOKE:
+        simulate(system, t_end_s=20.0)  # compiles or loads the cached kernels
     ds, t_sim = timed(lambda: simulate(system), REPEAT)
     y0 = np.zeros(len(system.state_names))
     step = system.stepper("RK4")
@@ -171,26 +193,27 @@ def main() -> None:
 
 
 def check_hand(system: VesselSystem, hand) -> None:
-    """The hand-written model's standard deviations against moorsim's over 600 s."""
+    """The hand-written model's standard deviations against moorsim's over ``SHORT`` (600 s)."""
     ours = simulate(system, t_end_s=SHORT, output_step_s=0.5)
-    keep = hand.t >= 100.0
+    keep = hand.t >= SETTLE
     for name, k in (("surge", 0), ("heave", 2), ("pitch", 4)):
         a = hand.y[k][keep].std()
-        b = ours[system.state_names[k]].values[ours.time.values >= 100.0].std()
-        print(f"std {name:5s} 100-600 s: solve_ivp {a:.5g}, moorsim {b:.5g} "
+        b = ours[system.state_names[k]].values[ours.time.values >= SETTLE].std()
+        print(f"std {name:5s} {SETTLE:.0f}-{SHORT:.0f} s: solve_ivp {a:.5g}, moorsim {b:.5g} "
               f"({abs(a - b) / b:.1e} relative)")
 
 
 def check_step(system: VesselSystem) -> None:
-    """Standard deviations over 1,200 s at the benchmark step and at 0.05 s."""
+    """Standard deviations over ``CHECK`` (1,200 s) at the benchmark step and at 0.05 s,
+    after the first sixth."""
     step = system.stepper("RK4")
     y0 = np.zeros(len(system.state_names))
     out = {}
     for h in (STEP, 0.05):
-        s = step(0.0, y0, h, int(1200.0 / h))[int(200.0 / h):]
+        s = step(0.0, y0, h, int(CHECK / h))[int(CHECK / 6 / h):]
         out[h] = s[:, [0, 2, 4]].std(axis=0)
     rel = np.abs(out[STEP] - out[0.05]) / out[0.05]
-    print(f"std surge/heave/pitch 200-1200 s at {STEP} s vs 0.05 s: relative "
+    print(f"std surge/heave/pitch {CHECK / 6:.0f}-{CHECK:.0f} s at {STEP} s vs 0.05 s: relative "
           f"differences {rel[0]:.1e} {rel[1]:.1e} {rel[2]:.1e}")
 
 

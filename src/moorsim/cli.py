@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import logging
-import math
 import sys
 from contextlib import contextmanager
 from pathlib import Path
@@ -21,7 +20,7 @@ from . import api
 from .errors import MoorsimError
 from .io import casefile, registry
 from .io.results import read_dataset, write_dataset
-from .io.schema import grid_values
+from .io.schema import degree_values, grid_values
 from .results.records import equilibrium_records
 
 try:  # typer >= 0.20 carries its own copy of click
@@ -234,24 +233,23 @@ def _mooring(case: str, set_: list[str] | None):
     """A loaded case with catenary lines (its model has a ``mooring``)."""
     loaded = api.load(case, set_)
     if getattr(loaded.case, "mooring", None) is None:
-        raise MoorsimError(f"case {case!r} has no catenary lines; this command needs a "
-                           "mooring or turret case (or a MoorDyn file)")
+        raise MoorsimError(_no_lines(case))
     return loaded
 
 
-def _statics(case: str, set_: list[str] | None):
-    from .analysis.statics import statics as run
-
-    loaded = _mooring(case, set_)
-    c = loaded.case
-    return run(c.mooring, c.steady_load, c.name, loaded.case_hash), loaded
+def _no_lines(case: str) -> str:
+    return (f"case {case!r} has no catenary lines; this command needs a mooring or turret "
+            "case (or a MoorDyn file)")
 
 
 @app.command()
 def lines(case: CaseArg, set_: SetOpt = None) -> None:
     """Each line at the static equilibrium: fairlead tension, angle, touchdown length and
     utilisation against its breaking strength."""
-    ds, loaded = _statics(case, set_)
+    from .analysis.statics import static_equilibrium
+
+    loaded = _mooring(case, set_)
+    ds = static_equilibrium(loaded.system, loaded.case_hash)
     table = Table(title=f"{loaded.case.name}: lines at equilibrium")
     for col in ("line", "T fairlead [kN]", "H [kN]", "V [kN]", "angle [deg]",
                 "on seabed [m]", "T anchor [kN]", "MBL [kN]", "utilisation"):
@@ -279,41 +277,14 @@ def _stiffness_table(title: str, names, k) -> Table:
     return table
 
 
-def _statics6(case: str, set_: list[str] | None) -> None:
-    from .analysis.statics import statics6
-
-    loaded = _mooring(case, set_)
-    res = statics6(loaded.case)
-    out.print(f"[bold]{loaded.case.name}[/]: 6-DOF equilibrium ({res.iterations} Newton steps)")
-    names = ("x", "y", "z", "roll", "pitch", "yaw")
-    for n, v, unit in zip(names, res.q, ("m", "m", "m", "deg", "deg", "deg"), strict=True):
-        out.print(f"  {n:6s} = {np.degrees(v) if unit == 'deg' else v:14.6f} {unit}")
-    out.print(_stiffness_table("stiffness K = -dF/dq (mooring and hydrostatics)", names,
-                               res.stiffness))
-
-
-def _vessel_statics(case: str, set_: list[str] | None, output: Path | None) -> None:
-    """A vessel case's equilibrium through the one System interface (hydrostatics, lines
-    and springs against the mean drift, current, wind and steady loads: the residual
-    every analysis uses) and its restoring stiffness ``K = -dF/dq`` there."""
-    from .analysis.equilibria import equilibria
-    from .analysis.frequency import linearised
-
-    loaded = api.load(case, set_, kinds=("vessel",))
-    ds = equilibria(loaded.system, case_hash=loaded.case_hash)
-    first = ds.isel(equilibrium=0)
-    x_eq = np.array([float(first[n]) for n in loaded.system.state_names])
-    names = ("x", "y", "z", "roll", "pitch", "psi")
-    out.print(f"[bold]{loaded.case.name}[/]: 6-DOF equilibrium under the mean loads")
-    for n in names:
-        v = float(first[n])
-        deg = n in ("roll", "pitch", "psi")
-        out.print(f"  {n:6s} = {np.degrees(v) if deg else v:14.6f} {'deg' if deg else 'm'}")
-    out.print(_stiffness_table("stiffness K = -dF/dq (lines, springs and hydrostatics)",
-                               names, linearised(loaded.system, x_eq)[0]))
-    if output is not None:
-        write_dataset(ds, output)
-        out.print(f"wrote {output}")
+# a static equilibrium's analysis -> its header and the title of its stiffness table
+STATICS = {"statics": ("equilibrium under load ({0:.4g} N, {1:.4g} N, {2:.4g} N m)",
+                       "stiffness K = -d(Fx, Fy, Mz[, Mt])/d(x, y, psi[, theta])"),
+           "statics6": ("6-DOF equilibrium ({iterations} Newton steps)",
+                        "stiffness K = -dF/dq (mooring and hydrostatics)"),
+           "equilibria": ("6-DOF equilibrium under the mean loads",
+                          "stiffness K = -dF/dq (lines, springs and hydrostatics)")}
+ANGLES = ("psi", "theta", "roll", "pitch", "yaw")
 
 
 @app.command()
@@ -324,24 +295,22 @@ def statics(case: CaseArg, set_: SetOpt = None,
                                                   "hydrostatics)")] = 3) -> None:
     """Static equilibrium of a moored vessel under its steady load, and the stiffness (a
     vessel case: the 6-DOF equilibrium of its System under every mean load)."""
+    from .analysis.statics import static_equilibrium
+
     if dof not in (3, 6):
         raise MoorsimError(f"--dof {dof} is not allowed; use 3 or 6")
-    if registry.case_kind(case) == "vessel":
-        _vessel_statics(case, set_, output)
-        return
-    if dof == 6:
-        _statics6(case, set_)
-        return
-    ds, loaded = _statics(case, set_)
-    load = loaded.case.steady_load
+    loaded = api.load(case, set_)
+    ds = static_equilibrium(loaded.system, loaded.case_hash, dof, stiffness=True)
+    if ds is None:
+        raise MoorsimError(_no_lines(case))
+    header, title = STATICS[ds.attrs["analysis"]]
+    out.print(f"[bold]{ds.attrs['case']}[/]: "
+              + header.format(*ds.attrs.get("load_N", ()), iterations=ds.attrs.get("iterations")))
     names = [str(d) for d in ds.dof.values]
-    out.print(f"[bold]{loaded.case.name}[/]: equilibrium under load "
-              f"({load[0]:.4g} N, {load[1]:.4g} N, {load[2]:.4g} N m)")
     for n, v in zip(names, ds.position.values, strict=True):
-        deg = n in ("psi", "theta")
+        deg = n in ANGLES
         out.print(f"  {n:6s} = {np.degrees(v) if deg else v:14.6f} {'deg' if deg else 'm'}")
-    out.print(_stiffness_table("stiffness K = -d(Fx, Fy, Mz[, Mt])/d(x, y, psi[, theta])",
-                               names, ds.stiffness.values))
+    out.print(_stiffness_table(title, names, ds.stiffness.values))
     if output is not None:
         write_dataset(ds, output)
         out.print(f"wrote {output}")
@@ -522,20 +491,16 @@ def rao(case: CaseArg, set_: SetOpt = None,
     """Linear frequency-domain response of a vessel in waves: RAOs of the six DOFs,
     and with the case's spectrum the response spectra and significant values."""
     from .analysis.frequency import response
-    from .io.vessel_case import spectrum_of
+    from .io.vessel_case import sea_at
 
     loaded = api.load(case, set_, kinds=("vessel",))
     w = parse_grid("--omega", omega)
-    spec_fn = spectrum_of(loaded.spec)
-    s = spec_fn(w) if spec_fn is not None else np.zeros_like(w)
-    waves = loaded.spec.waves
-    beta = math.radians(heading_deg if heading_deg is not None else
-                        (waves.direction_deg if waves else 0.0))
+    s, beta, sea = sea_at(loaded.spec, w, heading_deg)
     ds = response(loaded.system, w, s, beta)
     ds.attrs["case_hash"] = loaded.case_hash
     path = output or api.default_output(loaded.system.name, "rao")
     write_dataset(ds, path)
-    _rao_table(ds, spec_fn is not None)
+    _rao_table(ds, sea)
     out.print(f"wrote {path}")
 
 
@@ -588,12 +553,9 @@ def screen(case: CaseArg, set_: SetOpt = None,
 def _degrees(option: str, text: str) -> np.ndarray:
     """Comma-separated finite angles [deg]; one-line error otherwise."""
     try:
-        vals = np.array([float(v) for v in text.split(",")])
-    except ValueError:
-        raise MoorsimError(f"{option} {text!r}: expected comma-separated degrees") from None
-    if not np.all(np.isfinite(vals)) or np.any(np.abs(vals) > 360.0):
-        raise MoorsimError(f"{option} {text!r}: allowed finite angles within +-360 deg")
-    return vals
+        return np.array(degree_values(text))
+    except ValueError as e:
+        raise MoorsimError(f"{option} {text!r}: {e}") from None
 
 
 def _screen_table(ds) -> None:

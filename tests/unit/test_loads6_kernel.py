@@ -8,7 +8,8 @@ import pytest
 
 from moorsim import api
 from moorsim.errors import CaseError
-from moorsim.lines.statics6 import mooring_load6
+from moorsim.lines.statics6 import _mooring_load6_reference, mooring_load6
+from moorsim.system.terms.moorings import CatenaryLines
 
 
 @pytest.fixture(scope="module")
@@ -23,13 +24,14 @@ def test_compiled_loads_equal_the_reference(semi):
     for _ in range(200):
         q = np.array([rng.uniform(-30, 30), rng.uniform(-30, 30), rng.uniform(-2, 2),
                       rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-3, 3)])
-        got, ref = semi._lines6(q), mooring_load6(semi.case.mooring, q)
+        got = semi.terms.find(CatenaryLines).earth(q)  # the compiled load6 first
+        ref = _mooring_load6_reference(semi.case.mooring, q)
         assert np.all(np.abs(got - ref) <= 1e-10 * np.maximum(np.abs(ref), 1e3))
 
 
 def test_a_fairlead_below_the_seabed_is_named_by_the_reference(semi):
     with pytest.raises(CaseError, match="below the seabed"):
-        semi._lines6(np.array([0.0, 0.0, -300.0, 0.0, 0.0, 0.0]))
+        semi.terms.find(CatenaryLines).earth(np.array([0.0, 0.0, -300.0, 0.0, 0.0, 0.0]))
 
 
 def test_fairlead_tensions_are_the_lines_pull(semi):

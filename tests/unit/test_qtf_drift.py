@@ -17,6 +17,7 @@ from moorsim.hydro.transfer import QtfTable
 from moorsim.model.waves import WaveComponents
 from moorsim.physics.wave_loads import drift, qtf_drift
 from moorsim.physics.waves import wavenumber
+from moorsim.system.terms.waves import WaveDrift
 from moorsim.system.vessel import VesselSystem
 
 SIGN = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])  # one sign per DOF, as Newman's
@@ -118,7 +119,7 @@ def test_the_vessel_uses_the_qtf_and_its_diagonal_at_rest(sphere):
     got = np.array([s.drift_force(ti, 3.0, 0.0, 0.0) for ti in t])
     want = _bichromatic_closed_form(t, a, w, k, phi, T11, T22, T12, 3.0)
     assert np.max(np.abs(got - want)) < 1e-9 * np.max(np.abs(want))
-    mean = s._mean_drift(np.zeros(6))
+    mean = s.mean_drift(np.zeros(6))
     assert np.allclose(mean, a[0] ** 2 * T11 + a[1] ** 2 * T22, rtol=1e-12)
     with pytest.raises(CaseError, match="waves.drift qtf needs the database's"):
         VesselSystem(dataclasses.replace(sphere, waves=waves, drift="qtf"))
@@ -178,7 +179,8 @@ def test_drift_at_one_heading_serves_only_waves_from_it():
         waves = WaveComponents(w, a, wavenumber(w, 200.0, 9.81), np.radians([deg, deg]),
                                np.zeros(2))
         if deg == 0.0:
-            assert _with_qtf(semi, waves, _pair_table(), w)._qc.shape == (2, 2, 1, 6)
+            system = _with_qtf(semi, waves, _pair_table(), w)
+            assert system.terms.find(WaveDrift).qtab.shape == (2, 2, 1, 6)
             continue
         with pytest.raises(CaseError, match="QTF are given at one heading .0 deg. only"):
             _with_qtf(semi, waves, _pair_table(), w)

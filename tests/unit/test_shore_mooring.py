@@ -27,6 +27,7 @@ from moorsim.physics.shore import (
     rotation,
     shore_loads,
 )
+from moorsim.system.terms.moorings import ShoreLines
 from moorsim.system.vessel import VesselSystem
 
 WIRE = {"table": [[0.005, 2e5], [0.01, 6e5], [0.02, 2e6]], "of": "strain"}
@@ -192,7 +193,8 @@ def test_compiled_sweep_is_the_reference(loaded):
     # tolerance relative 1e-9
     system = loaded.system
     y0 = _moving(system)
-    assert np.any(system._shore_samples(y0[:, None])[1] > 0)  # on a fender
+    shore = system.terms.find(ShoreLines)
+    assert np.any(shore.samples(y0[:, None], system.params())[1] > 0)  # on a fender
     ref = rk4(system.rhs, 0.0, y0, 0.05, 80)
     fast = system.stepper("RK4")(0.0, y0, 0.05, 80)
     scale = np.maximum(np.abs(ref).max(axis=0), 1e-12)
@@ -204,7 +206,8 @@ def _settle(case, steps=10000) -> tuple[np.ndarray, np.ndarray]:
     run of ``steps`` x 0.1 s from rest)."""
     system = VesselSystem(case)
     eq = find_equilibria(system)[0][0]
-    assert np.all(system._shore_samples(eq[:, None])[1] > 0)  # on both fenders
+    shore = system.terms.find(ShoreLines)
+    assert np.all(shore.samples(eq[:, None], system.params())[1] > 0)  # on both fenders
     y = system.stepper("RK4")(0.0, np.zeros(len(system.state_names)), 0.1, steps)
     return eq[:6], y[-1000:, :6].mean(axis=0)
 
@@ -256,7 +259,7 @@ def _sway_path(system, step: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     for s in sway:
         y = np.zeros(len(system.state_names))
         y[1] = s
-        out, t, f, _ = system._shore_earth(y, 0.0, 0.0)
+        out, t, f, _ = system.terms.find(ShoreLines).earth(y, 0.0, 0.0)
         ten.append(t)
         fn.append(f)
         load.append(out)
@@ -338,7 +341,7 @@ def test_jetty_only_rest_is_the_statics_in_the_reference_and_the_sweep(tmp_path)
     path = tmp_path / "jetty-only.yaml"
     path.write_text(yaml.safe_dump(raw, sort_keys=False))
     system = api.load(str(path)).system
-    assert system.case.mooring is None and np.abs(system._trim).max() > 1e5
+    assert system.case.mooring is None and np.abs(system.trim).max() > 1e5
     eq = find_equilibria(system)[0][0]  # pulled onto the fenders (y 0.503 m)
     ref = rk4(system.rhs, 0.0, eq, 0.1, 100)[-1]
     fast = system.stepper("RK4")(0.0, eq, 0.1, 100)[-1]

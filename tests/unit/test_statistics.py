@@ -34,3 +34,22 @@ def test_h13_of_a_narrow_band_gaussian_record_is_about_four_sigma():
     ratio = st.h13(x) / np.std(x)
     assert ratio == pytest.approx(4.0, rel=0.03)  # measured 3.98
     assert math.isnan(st.h13(np.array([0.0, 1.0, 0.0])))
+
+
+def test_weibull_fit_is_the_maximum_likelihood_of_scipys_search():
+    """The root of the profile equation against scipy's simplex fit (floc 0) on Weibull
+    samples of shape 0.8-3.5: the same optimum to 1e-4 (scipy's search stops at about
+    1e-5), its likelihood never lower (measured: higher by 1e-10 to 1e-7 relative)."""
+    from scipy import stats
+
+    from moorsim.analysis.statistics import weibull_fit
+
+    rng = np.random.default_rng(1)
+    for k0 in (0.8, 1.5, 2.0, 3.5):
+        x = stats.weibull_min.rvs(k0, scale=3.0, size=800, random_state=rng)
+        ks, _, ss = stats.weibull_min.fit(x, floc=0.0)
+        k, s = weibull_fit(x)
+        assert k == pytest.approx(ks, rel=1e-4) and s == pytest.approx(ss, rel=1e-4)
+        assert stats.weibull_min.logpdf(x, k, 0, s).sum() >= \
+            stats.weibull_min.logpdf(x, ks, 0, ss).sum()
+        assert abs(k - k0) < 0.2 * k0  # and near the true shape

@@ -15,8 +15,10 @@ from moorsim import api
 from moorsim.errors import CaseError, SimulationError
 from moorsim.numerics.memory import rk4
 from moorsim.physics.waves import irregular, jonswap, regular
+from moorsim.system.terms.modal import modal_radiation
+from moorsim.system.terms.radiation import StateSpaceRadiation
+from moorsim.system.terms.waves import DriftDamping
 from moorsim.system.vessel import VesselSystem
-from moorsim.system.vessel_kernel import modal_radiation
 
 
 @pytest.fixture(scope="module")
@@ -89,7 +91,7 @@ def test_axisymmetric_body_turned_onto_the_wave_heading_with_held_dofs(sphere):
 
 def test_modal_radiation_is_the_fitted_state_space(semi):
     # the modal form is a similarity transform of each block: same input-output map
-    ss = semi._ss
+    ss = semi.terms.find(StateSpaceRadiation).ss
     modal = modal_radiation(ss)
     for _i, _j, s0, m in ss.blocks:
         sl = slice(s0, s0 + m)
@@ -109,13 +111,17 @@ def test_a_line_the_compiled_catenary_cannot_take_goes_to_the_reference(semi):
         semi.stepper("RK4")(0.0, y0, 0.1, 5)
 
 
-def test_no_compiled_path_where_the_reference_is_needed(semi):
+def test_what_the_compiled_path_cannot_take_is_refused_not_dropped(semi):
+    # issue 22: this test held the old coverage list (convolution and wind fell back to
+    # the reference). The convolution is now compiled (tests/unit/test_terms.py); a
+    # wind model the kernels do not know makes the compiled run refuse, naming it.
     assert semi.stepper("ABM4") is None
     conv = VesselSystem(dataclasses.replace(semi.case, radiation="convolution"))
-    assert conv.stepper("RK4") is None
+    assert conv.stepper("RK4") is not None
     wind = VesselSystem(dataclasses.replace(semi.case, wind_model=object(),
                                             wind_speed_mps=10.0))
-    assert wind.stepper("RK4") is None
+    with pytest.raises(CaseError, match="object"):
+        wind.stepper("RK4")
 
 
 def test_full_qtf_drift(semi):
@@ -147,7 +153,7 @@ def test_wave_drift_damping(semi):
     case = dataclasses.replace(_with_drift(semi.case), drift="newman", drift_damping=True,
                                current_speed_mps=0.5)
     system = VesselSystem(case)
-    assert system.stepper("RK4") is not None and system._wdd is not None
+    assert system.stepper("RK4") is not None and system.terms.find(DriftDamping) is not None
     assert _compare(system, _start(system)) < 1e-9
 
 

@@ -22,6 +22,7 @@ from moorsim.analysis.simulate import simulate
 from moorsim.io import casefile
 from moorsim.model.case import InitialCondition
 from moorsim.numerics.memory import rk4
+from moorsim.system.terms.moorings import ShoreLines
 
 CASES = Path(casefile.__file__).parents[1] / "cases"
 
@@ -119,15 +120,15 @@ def test_a_jetty_line_breaks_at_its_mbl(tmp_path):
 def test_the_switched_jetty_sweep_has_no_broken_line(tmp_path):
     system = pulled(tmp_path, jetty(), [])
     broken = system.without_line("J1")
-    assert broken._compiled_model().sh_length.size == 1
-    assert system._compiled_model().sh_length.size == 2
+    assert broken.terms.data_of(ShoreLines, broken.params()).length.size == 1
+    assert system.terms.data_of(ShoreLines, system.params()).length.size == 2
     y0 = np.zeros(len(system.state_names))
     y0[1] = -0.5  # off the jetty: J2 taut
     # the compiled RK4 sweep of the switched system against its reference rhs (10 steps
     # of 0.1 s, measured agreement 1e-15 m): both without J1, the trim kept
     np.testing.assert_allclose(broken.stepper("RK4")(0.0, y0, 0.1, 10),
                                rk4(broken.rhs, 0.0, y0, 0.1, 10), rtol=0, atol=1e-9)
-    np.testing.assert_array_equal(broken._trim, system._trim)
+    np.testing.assert_array_equal(broken.trim, system.trim)
     assert not np.allclose(broken.rhs(0.0, y0), system.rhs(0.0, y0))
     assert broken.line_mbl("J2") == system.line_mbl("J2") == 4e6
 

@@ -39,6 +39,7 @@ from moorsim.analysis.equilibria import find_equilibria
 from moorsim.analysis.simulate import simulate
 from moorsim.analysis.stability import stability
 from moorsim.io.turret_vessel import leg_overrides, leg_points
+from moorsim.system.terms.moorings import CatenaryLines, LinearSpring, SteadyLoad
 
 WAVES = "garzarios1997-fpso-waves"
 TURRET = "garzarios1997-fpso"
@@ -104,7 +105,10 @@ def test_locking_the_turret_adds_little_yaw_stiffness():
     def locked(d):
         pos = x6[:6].copy()
         pos[5] += d
-        return vessel._horizontal(pos, pv6)[5]
+        y = np.zeros(len(vessel.state_names))
+        y[:6] = pos
+        return sum(term.force(0.0, y, pv6, None)[5] for term in vessel.terms
+                   if isinstance(term, (CatenaryLines, LinearSpring, SteadyLoad)))
 
     k_free, k_locked = (free(e) - free(-e)) / (2 * e), (locked(e) - locked(-e)) / (2 * e)
     y = turret.rest_state(x3[:4])

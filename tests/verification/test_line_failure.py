@@ -16,6 +16,7 @@ from resume_helpers import interrupted_and_resumed
 from moorsim import api
 from moorsim.analysis.simulate import simulate
 from moorsim.numerics.memory import rk4
+from moorsim.system.terms.moorings import CatenaryLines
 
 CASE = Path(api.__file__).parent / "cases" / "iea15-semi-decay.yaml"
 REGULAR = {"spectrum": "regular", "height_m": 8.0, "period_s": 10.0, "ramp_s": 30.0}
@@ -65,15 +66,16 @@ def test_time_failure_is_exact_and_the_semi_drifts_off(tmp_path):
 def test_switched_sweep_has_no_broken_line(tmp_path):
     system = semi(tmp_path, []).system
     broken = system.without_line("L1")
-    model = broken._compiled_model()
-    assert model.length.size == 2 and system._compiled_model().length.size == 3
+    lines = broken.terms.data_of(CatenaryLines, broken.params()).lines
+    assert lines.L.size == 2
+    assert system.terms.data_of(CatenaryLines, system.params()).lines.L.size == 3
     y0 = np.zeros(len(system.state_names))
     y0[0] = 5.0
     # the compiled RK4 sweep of the switched system against the reference rhs (10 steps
     # of 0.1 s; measured agreement 3e-11): both without L1, the trim of 3 lines kept
     np.testing.assert_allclose(broken.stepper("RK4")(0.0, y0, 0.1, 10),
                                rk4(broken.rhs, 0.0, y0, 0.1, 10), rtol=0, atol=1e-8)
-    np.testing.assert_array_equal(broken._trim, system._trim)
+    np.testing.assert_array_equal(broken.trim, system.trim)
     assert not np.allclose(broken.rhs(0.0, y0), system.rhs(0.0, y0))
 
 

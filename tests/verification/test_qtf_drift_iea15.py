@@ -51,7 +51,7 @@ def test_the_qtf_surge_force_averages_to_the_mean_drift(semi):
     states = zip(ds.time.values[keep], ds.x.values[keep], ds.y.values[keep],
                  ds.psi.values[keep], strict=True)
     surge = np.array([system.drift_force(t, x, y, psi)[0] for t, x, y, psi in states])
-    mean = system._mean_drift(np.zeros(6))[0]
+    mean = system.mean_drift(np.zeros(6))[0]
     assert mean > 0  # head seas push the semi down-wave
     assert surge.mean() == pytest.approx(mean, rel=0.05)
     assert surge.std() > mean  # a slowly varying force, not a steady one

@@ -33,6 +33,7 @@ from moorsim.analysis.equilibria import find_equilibria
 from moorsim.analysis.simulate import simulate
 from moorsim.analysis.stability import stability
 from moorsim.lines.statics6 import fairlead_tensions6
+from moorsim.system.terms.hull import CurrentLoads, Wind
 
 #: load case: overrides, moorsim (X [m], T [kN]), the paper's Table 3 (X [m], T [kN])
 CASES = {"A": ([], (2.372, 332.8), (5.62, 1288.2)),
@@ -58,9 +59,10 @@ def test_the_mean_loads_behind_case_a():
     # the breakdown quoted in the module docstring, at the case A equilibrium
     system = api.load("wang2007-spm-waves").system
     x = find_equilibria(system)[0][0]
-    drift = system._mean_drift(x[:6])[0] / 1e3
+    drift = system.mean_drift(x[:6])[0] / 1e3
     pv = {**system.params(), "wave_scale": 0.0}
-    wind_current = system._current_wind(0.0, x[6:12], x[5], pv)[0] / 1e3
+    wind_current = sum(term.force(0.0, x, pv, None)[0] for term in system.terms
+                       if isinstance(term, (CurrentLoads, Wind))) / 1e3
     assert drift == pytest.approx(94.2, rel=1e-2)
     assert wind_current == pytest.approx(218.0, rel=1e-2)  # wind 204.8 + current 13.1
     assert np.isfinite(drift + wind_current)

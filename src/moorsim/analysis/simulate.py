@@ -127,21 +127,19 @@ def _memory(system, method: str, dt: float, step: float | None, t_end: float):
     if method not in FIXED:
         return None, None
     h = fixed_step(dt, step)
-    limit = getattr(system, "memory_step_limit", lambda: None)()
+    limit = system.memory_step_limit()
     if limit is not None and h > limit[0] * (1 + 1e-9):
         raise CaseError(f"simulation.time_step_s: {h:g} s is too long for the "
                         f"convolution: {limit[1]}; allowed: at most {limit[0]:.4g} s"
                         f"{_step_note(dt, step)}")
-    kernel_half = (system.memory_kernel(0.5 * h) if hasattr(system, "memory_kernel")
-                   else None)
+    kernel_half = system.memory_kernel(0.5 * h)
     if kernel_half is None:
         return h, None
     if abs(t_end / dt - round(t_end / dt)) > 1e-9:
         raise CaseError(f"simulation: with the convolution the end time ({t_end:g} s) must "
                         f"be a multiple of the output step ({dt:g} s)")
     index = np.array([system.state_names.index(v) for v in ("u", "v", "w", "p", "q", "r")])
-    return h, Memory(kernel_half, h, index,
-                     velocities=getattr(system, "radiation_velocity", None))
+    return h, Memory(kernel_half, h, index, velocities=system.radiation_velocity)
 
 
 def _grid(t_end: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -252,8 +250,7 @@ class _Run:
         self.system, memory = system, self.memory
         self.rhs = system.rhs if memory is None else (
             lambda t, y, mu: system.rhs(t, y, None, mu))
-        self.stepper = (system.stepper(self.method) if memory is None
-                        and self.method in FIXED else None)
+        self.stepper = system.stepper(self.method) if self.method in FIXED else None
         self.atol = self.rtol * system.state_scales()
         events = [*self.events_of(system), _blowup(system)]
         self.scheduled = sorted((e for e in events if getattr(e, "at_s", None) is not None),

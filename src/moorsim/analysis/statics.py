@@ -109,6 +109,73 @@ def statics(ms: MooringSystem, load=(0.0, 0.0, 0.0), name: str = "", case_hash: 
     return ds
 
 
+def static_equilibrium(system, case_hash: str = "", dof: int = 3,
+                       stiffness: bool = False) -> xr.Dataset | None:
+    """The static equilibrium of any System as a dataset (``position`` and ``stiffness``
+    over ``dof``, ``dof_j`` where it has them):
+
+    * a System with a hull-less statics of its catenary lines (``line_statics``: the
+      mooring and turret kinds): the lines' equilibrium under the steady load,
+      :func:`statics` (3 DOF, analysis ``statics``), or with ``dof=6`` the 6-DOF one
+      with the case's hydrostatics (:func:`statics6`, analysis ``statics6``);
+    * any other System: its equilibria (:func:`moorsim.analysis.equilibria.equilibria`,
+      every load of its residual); with ``stiffness`` also the first one's position and
+      the restoring stiffness ``K = -dF/dq`` of its loads there (a System with a
+      frequency domain, :func:`moorsim.analysis.frequency.linearised`), and None for a
+      System without one (an SPM: no static stiffness to give).
+    """
+    lines = system.line_statics()
+    if lines is not None:
+        if dof == 6:
+            return _statics6_dataset(system, case_hash)
+        return statics(*lines, system.name, case_hash)
+    if stiffness and not system.has_frequency_domain():
+        return None
+    from .equilibria import equilibria
+
+    ds = equilibria(system, case_hash=case_hash)
+    return _with_stiffness(system, ds) if stiffness else ds
+
+
+def _with_stiffness(system, ds: xr.Dataset) -> xr.Dataset:
+    """An equilibria dataset with the first equilibrium's 6-DOF position and the
+    linearised restoring stiffness of the System's loads there."""
+    from ..conventions import POSITIONS6
+    from .frequency import linearised
+
+    first = ds.isel(equilibrium=0)
+    x_eq = np.array([float(first[n]) for n in system.state_names])
+    names = list(POSITIONS6)
+    return ds.assign(
+        position=(("dof",), [float(first[n]) for n in names],
+                  {"long_name": "first equilibrium's position", "units": "m, m, m, rad, "
+                                                                        "rad, rad"}),
+        stiffness=(("dof", "dof_j"), linearised(system, x_eq)[0],
+                   {"long_name": "K = -dF/dq of the lines, springs and hydrostatics",
+                    "units": "N/m, N, N m per m or rad"})).assign_coords(dof=names,
+                                                                         dof_j=names)
+
+
+def _statics6_dataset(system, case_hash: str) -> xr.Dataset:
+    """:func:`statics6` of the system's case as a dataset."""
+    res = statics6(system.case)
+    names = ["x", "y", "z", "roll", "pitch", "yaw"]
+    ds = xr.Dataset(
+        {"position": (("dof",), res.q, {"long_name": "equilibrium state",
+                                        "units": "m, m, m, rad, rad, rad"}),
+         "mooring_load": (("dof",), res.mooring_load,
+                          {"long_name": "load of the lines at equilibrium, earth",
+                           "units": "N, N, N, N m, N m, N m"}),
+         "stiffness": (("dof", "dof_j"), res.stiffness,
+                       {"long_name": "K = -dF/dq of the lines and hydrostatics",
+                        "units": "N/m, N, N m per m or rad"})},
+        coords={"dof": names, "dof_j": names})
+    ds.attrs.update(provenance("statics6", system.name, case_hash,
+                               iterations=res.iterations))
+    ds.attrs["iterations"] = res.iterations
+    return ds
+
+
 def statics6(case):
     """Six-DOF equilibrium of a moored case under its steady load, with its hydrostatics
     (:class:`moorsim.lines.statics6.Statics6Result`)."""

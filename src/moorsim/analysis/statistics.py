@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 import xarray as xr
-from scipy import signal, stats
+from scipy import optimize, signal
 
 STATISTICS = ("mean", "std", "sda", "max", "min", "tz", "n_peaks", "mpm_rayleigh",
               "mpm_weibull", "weibull_shape", "h13")
@@ -75,13 +75,44 @@ def channel(t: np.ndarray, x: np.ndarray) -> dict[str, float]:
 
 def _weibull(peaks: np.ndarray, mean: float) -> tuple[float, float]:
     """Most probable maximum of the peaks' fitted Weibull and its shape (NaN with fewer
-    than 10 peaks)."""
+    than 10 peaks): the two-parameter (location 0) maximum-likelihood fit, the shape the
+    root of its profile equation (:func:`weibull_fit`)."""
     good = peaks[peaks > 0]
     if good.size < 10:
         return math.nan, math.nan
-    shape, _, scale = stats.weibull_min.fit(good, floc=0.0)
+    shape, scale = weibull_fit(good)
     n = peaks.size
     return mean + scale * math.log(n) ** (1.0 / shape), float(shape)
+
+
+def weibull_fit(x: np.ndarray) -> tuple[float, float]:
+    """Maximum-likelihood shape ``k`` and scale of a two-parameter Weibull of the
+    positive samples ``x``: ``k`` solves ``sum x^k ln x / sum x^k - 1/k - mean(ln x) = 0``
+    (increasing in ``k``: one root, by Brent's method to 1e-12; for samples so nearly
+    equal that it has none below 1e4, ``k`` = 1e4, a spike), the scale is
+    ``mean(x^k)^(1/k)``. The same optimum as ``scipy.stats.weibull_min.fit(x, floc=0)``,
+    without its simplex search (the time of a long record's statistics)."""
+    lx = np.log(np.asarray(x, float))
+    lx = lx - lx.max()  # x / max(x): the shape equation is scale-free, x^k stays <= 1
+    mean_l = float(lx.mean())
+
+    def profile(k: float) -> float:
+        w = np.exp(k * lx)
+        return float(np.dot(w, lx) / w.sum()) - 1.0 / k - mean_l
+
+    lo, hi = 0.05, 1.0
+    while profile(hi) < 0.0 and hi < 1e4:
+        hi *= 2.0
+    while profile(lo) > 0.0 and lo > 1e-6:
+        lo *= 0.5
+    if profile(hi) < 0.0:  # nearly equal samples: the shape runs off (a spike)
+        k = hi
+    elif profile(lo) > 0.0:
+        k = lo
+    else:
+        k = optimize.brentq(profile, lo, hi, xtol=1e-14, rtol=1e-12)
+    scale = math.exp(math.log(float(np.mean(np.exp(k * lx)))) / k) * float(np.max(x))
+    return float(k), scale
 
 
 def welch(t: np.ndarray, x: np.ndarray, segments: int = 8) -> tuple[np.ndarray, np.ndarray]:

@@ -45,11 +45,14 @@ from pathlib import Path
 import capytaine as cpt
 import numpy as np
 from capytaine.meshes.abstract_meshes import AbstractMesh
-from scipy.optimize import brentq
 
 from ..errors import CaseError
+from ..physics.waves import wavenumber as dispersion
 
 LOG = logging.getLogger(__name__)
+#: gravity [m/s^2] of the panel solves unless a case gives one: Capytaine's default and
+#: the hydro schema's (``gravity_mps2``); the time domain takes the database's own
+G_HYDRO = 9.81
 
 DEFAULT_PANELS_PER_WAVELENGTH = 8
 MIN_PANELS_PER_WAVELENGTH = 6.0
@@ -60,31 +63,22 @@ WATERLINE_TOL = 1e-6  # [m] |z| below which a vertex lies on the free surface
 # --------------------------------------------------------------------------- waves
 
 
-def wavenumber(omega: float, water_depth: float = np.inf, g: float = 9.81) -> float:
-    """Wavenumber k [rad/m] of ``omega`` [rad/s]: ``omega^2 = g k tanh(k h)``."""
+def wavenumber(omega: float, water_depth: float = np.inf, g: float = G_HYDRO) -> float:
+    """Wavenumber k [rad/m] of ``omega`` [rad/s]: ``omega^2 = g k tanh(k h)`` (the one
+    dispersion relation, :func:`moorsim.physics.waves.wavenumber`, for one frequency)."""
     omega = float(omega)
     if omega < 0.0 or not np.isfinite(omega):
         raise CaseError(f"omega must be finite and >= 0, got {omega}")
-    if omega == 0.0:
-        return 0.0
-    k_deep = omega * omega / g
-    if not np.isfinite(water_depth):
-        return k_deep
-    h = float(water_depth)
-    nu = k_deep * h  # = kh tanh(kh)
-    # kh tanh(kh) = nu has one positive root between sqrt(nu) (shallow) and nu + 1
-    lo, hi = min(np.sqrt(nu), nu) * 0.5, max(np.sqrt(nu), nu) + 1.0
-    kh = brentq(lambda x: x * np.tanh(x) - nu, lo, hi, xtol=1e-14, rtol=1e-14)
-    return kh / h
+    return float(dispersion(omega, float(water_depth), g))
 
 
-def wavelength(omega: float, water_depth: float = np.inf, g: float = 9.81) -> float:
+def wavelength(omega: float, water_depth: float = np.inf, g: float = G_HYDRO) -> float:
     """Wavelength [m] of ``omega`` [rad/s] in ``water_depth`` [m] (``inf`` for omega 0)."""
     k = wavenumber(omega, water_depth, g)
     return np.inf if k == 0.0 else 2.0 * np.pi / k
 
 
-def panel_size_for(omega_max: float, water_depth: float = np.inf, g: float = 9.81,
+def panel_size_for(omega_max: float, water_depth: float = np.inf, g: float = G_HYDRO,
                    panels_per_wavelength: float = DEFAULT_PANELS_PER_WAVELENGTH) -> float:
     """Panel edge [m] resolving the wavelength of ``omega_max`` with the given panels."""
     if panels_per_wavelength <= 0:
@@ -120,7 +114,7 @@ def _positive(**values) -> None:
 
 
 def box_barge(length: float, beam: float, draft: float, *, panel_size: float | None = None,
-              omega_max: float | None = None, water_depth: float = np.inf, g: float = 9.81,
+              omega_max: float | None = None, water_depth: float = np.inf, g: float = G_HYDRO,
               panels_per_wavelength: float = DEFAULT_PANELS_PER_WAVELENGTH,
               symmetry: bool = False, name: str = "box_barge") -> AbstractMesh:
     """Immersed part of a rectangular barge ``length x beam x draft`` [m], centred on the
@@ -139,7 +133,7 @@ def box_barge(length: float, beam: float, draft: float, *, panel_size: float | N
 
 
 def sphere(radius: float, center_z: float = 0.0, *, panel_size: float | None = None,
-           omega_max: float | None = None, water_depth: float = np.inf, g: float = 9.81,
+           omega_max: float | None = None, water_depth: float = np.inf, g: float = G_HYDRO,
            panels_per_wavelength: float = DEFAULT_PANELS_PER_WAVELENGTH,
            name: str = "sphere") -> AbstractMesh:
     """A sphere of ``radius`` [m] centred on the z axis at ``center_z`` [m] (0: floating
@@ -269,7 +263,7 @@ def _grid_faces(ni: int, nj: int) -> np.ndarray:
 def ship_hull(length: float, beam: float, draft: float, block_coefficient: float, *,
               midship_coefficient: float | None = None, end_exponent: float = 2.0,
               panel_size: float | None = None, omega_max: float | None = None,
-              water_depth: float = np.inf, g: float = 9.81,
+              water_depth: float = np.inf, g: float = G_HYDRO,
               panels_per_wavelength: float = DEFAULT_PANELS_PER_WAVELENGTH,
               symmetry: bool = False, name: str = "ship") -> AbstractMesh:
     """Immersed part of a ship-shaped hull from its main particulars (the form of the
@@ -357,7 +351,7 @@ def _lid_like(hull: AbstractMesh, z: float, edge: float,
     return _plain_lid(merged(hull), z, edge, planes)
 
 
-def lowest_lid_height(hull: AbstractMesh, omega_max: float, g: float = 9.81) -> float:
+def lowest_lid_height(hull: AbstractMesh, omega_max: float, g: float = G_HYDRO) -> float:
     """Lowest lid height [m] whose own irregular frequencies (the thin layer between
     lid and free surface, Capytaine's estimate over the waterplane span) stay above
     ``omega_max``, with Capytaine's 0.9 safety factor; 0 if none is needed."""
@@ -371,7 +365,7 @@ def lowest_lid_height(hull: AbstractMesh, omega_max: float, g: float = 9.81) -> 
 
 
 def lid_mesh(hull: AbstractMesh, *, omega_max: float | None = None, z: float | None = None,
-             panel_size: float | None = None, g: float = 9.81) -> AbstractMesh:
+             panel_size: float | None = None, g: float = G_HYDRO) -> AbstractMesh:
     """Lid over the interior waterplane of ``hull`` (normals down), for Capytaine's
     irregular-frequency removal (``FloatingBody(lid_mesh=...)``); it keeps the hull's
     reflection symmetries.
@@ -476,7 +470,7 @@ def _max_edge(mesh: cpt.Mesh) -> float:
 
 
 def check_mesh(mesh: AbstractMesh, omega_max: float | None = None,
-               water_depth: float = np.inf, *, g: float = 9.81,
+               water_depth: float = np.inf, *, g: float = G_HYDRO,
                lid: AbstractMesh | None = None,
                min_panels_per_wavelength: float = MIN_PANELS_PER_WAVELENGTH) -> MeshReport:
     """Check a hull mesh before a panel-method run.

@@ -7,7 +7,7 @@ import math
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError, model_validator
 
 from ..model.case import Failure
 
@@ -341,3 +341,16 @@ def grid_values(value: str | list[float]) -> list[float]:
     if not 1 <= count <= 10_000 or not all(map(math.isfinite, (start, stop))):
         raise ValueError(f"grid {value!r}: need finite ends and 1 <= n <= 10000")
     return [float(v) for v in np.linspace(start, stop, count)]
+
+
+def degree_values(text: str) -> list[float]:
+    """Comma-separated angles [deg], each a :data:`Degrees` (finite, within +-360);
+    ValueError saying which of the two rules the text breaks otherwise."""
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise ValueError("expected comma-separated degrees") from None
+    try:
+        return TypeAdapter(list[Degrees]).validate_python(values)
+    except ValidationError:
+        raise ValueError("allowed finite angles within +-360 deg") from None

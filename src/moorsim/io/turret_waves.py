@@ -52,9 +52,13 @@ def database_path(spec, source: str) -> Path:
 
 def spectrum_shape(w, omega) -> np.ndarray:
     """The case's spectrum at unit Hs [m^2 s/rad per m^2] at ``omega`` [rad/s]."""
-    if w.spectrum == "pierson-moskowitz":
-        return wv.pierson_moskowitz(omega, 1.0, w.tp_s)
-    return wv.jonswap(omega, 1.0, w.tp_s, w.gamma)
+    return _unit_spectrum(w.spectrum, w.tp_s, w.gamma, omega)
+
+
+def _unit_spectrum(spectrum: str, tp_s: float, gamma: float, omega) -> np.ndarray:
+    if spectrum == "pierson-moskowitz":
+        return wv.pierson_moskowitz(omega, 1.0, tp_s)
+    return wv.jonswap(omega, 1.0, tp_s, gamma)
 
 
 def slow_drift_of(spec, source: str) -> SlowDrift | None:
@@ -63,23 +67,36 @@ def slow_drift_of(spec, source: str) -> SlowDrift | None:
     if w is None:
         return None
     path = database_path(spec, source)
-    table, g = _table(str(path), path.stat().st_mtime)
-    omega, weights = sd.quadrature(table.omega[0], table.omega[-1], w.quadrature_points)
-    s = spectrum_shape(w, omega)
+    force, damping, outside, (lo, hi) = _per_unit_hs(
+        str(path), path.stat().st_mtime, w.spectrum, w.tp_s, w.gamma, w.quadrature_points,
+        w.drift_damping)
+    if outside > 0.02 and w.hs_m > 0.0:  # calm water (Hs 0) has no drift to miss
+        LOG.warning("waves: %.1f %% of the spectrum's variance lies outside the drift "
+                    "table's %.3g-%.3g rad/s and gives no drift", 100 * outside, lo, hi)
+    return SlowDrift(force, damping, w.hs_m, math.radians(w.direction_deg), w.tp_s, outside)
+
+
+@lru_cache(maxsize=16)
+def _per_unit_hs(path: str, mtime: float, spectrum: str, tp_s: float, gamma: float,
+                 points: int, drift_damping: bool):
+    """The Fourier coefficients of the drift (and its damping) per unit Hs^2, the share of
+    variance outside the table and the table's frequency range. Cached: they depend on
+    the spectrum's shape and the database only, and a chart or continuation in another
+    case field (depth, a leg, the hull) rebuilds the case at every point."""
+    table, g = _table(path, mtime)
+    omega, weights = sd.quadrature(table.omega[0], table.omega[-1], points)
+    s = _unit_spectrum(spectrum, tp_s, gamma, omega)
     at = table.at_frequencies(omega)
     force = sd.heading_drift(omega, weights, s, at, table.heading)[:, DOFS]
     damping = None
-    if w.drift_damping:
+    if drift_damping:
         dw, db = drift_derivatives(table)
         tabs = (at, dw.at_frequencies(omega), db.at_frequencies(omega))
         damping = sd.heading_damping(omega, weights, s, tabs, table.heading, g)[:, DOFS]
         damping = sd.fourier_fit(table.heading, damping.reshape(table.heading.size, 6))
         damping = damping.reshape(3, 2, -1)
+        damping.setflags(write=False)  # shared by every case built from the cache
+    force = sd.fourier_fit(table.heading, force)
+    force.setflags(write=False)
     inside = float(np.sum(s * weights)) * 16.0  # Hs^2 = 16 m0 at unit Hs
-    outside = max(0.0, 1.0 - inside)
-    if outside > 0.02 and w.hs_m > 0.0:  # calm water (Hs 0) has no drift to miss
-        LOG.warning("waves: %.1f %% of the spectrum's variance lies outside the drift "
-                    "table's %.3g-%.3g rad/s and gives no drift", 100 * outside,
-                    table.omega[0], table.omega[-1])
-    return SlowDrift(sd.fourier_fit(table.heading, force), damping, w.hs_m,
-                     math.radians(w.direction_deg), w.tp_s, outside)
+    return force, damping, max(0.0, 1.0 - inside), (table.omega[0], table.omega[-1])

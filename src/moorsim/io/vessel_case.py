@@ -196,6 +196,20 @@ def spectrum_of(spec: VesselCaseSpec):
         "table": lambda x: wv.table_spectrum(*np.asarray(w.table, float).T)(x)}[w.spectrum]
 
 
+def sea_at(spec: VesselCaseSpec, omega, heading_deg: float | None = None
+           ) -> tuple[np.ndarray, float, bool]:
+    """The sea of a response at ``omega`` [rad/s]: the case's wave spectrum there
+    [m^2 s/rad] (zeros in calm water or a regular wave), the wave direction [rad]
+    (``heading_deg`` [deg] where given, else the case's waves', 0 without waves) and
+    whether the case has a spectrum."""
+    spectrum = spectrum_of(spec)
+    w = np.asarray(omega, float)
+    direction = spec.waves.direction_deg if spec.waves is not None else 0.0
+    return (spectrum(w) if spectrum is not None else np.zeros_like(w),
+            math.radians(direction if heading_deg is None else heading_deg),
+            spectrum is not None)
+
+
 def waves_of(spec: VesselCaseSpec, db: xr.Dataset):
     """The regular components of the case's sea (None: calm water)."""
     w = spec.waves

@@ -103,17 +103,17 @@ def line_drag6(ms, q, nu, share: float = 1.0) -> np.ndarray:
     body-axis velocities relative to the water (u, v, w [m/s], p, q, r [rad/s]; the
     small-angle kinematics of :class:`moorsim.system.vessel.VesselSystem`, turned to
     earth by the heading). Line shapes follow the solved catenaries (multi-segment lines
-    as straight chords, as :func:`system_drag`).
+    as straight chords, as :func:`system_drag`). Compiled:
+    :func:`moorsim.lines.drag_kernel.drag6`.
     """
     from ..physics.catenary import catenary
-    from .statics6 import rotation
+    from ..physics.kinematics import rotation
 
     a = ms.arrays()
     q, nu = np.asarray(q, float), np.asarray(nu, float)
     arm = a["fair"] @ rotation(*q[3:]).T
     pos = q[:3] + arm
-    c, s = np.cos(q[5]), np.sin(q[5])
-    rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    rz = rotation(0.0, 0.0, q[5])  # the heading's turn
     vel = rz @ nu[:3] + np.cross(rz @ nu[3:], arm)  # (lines, 3) through the water
     xf = np.hypot(*(pos[:, :2] - a["anchor"][:, :2]).T)
     zf = pos[:, 2] - a["anchor"][:, 2]

@@ -19,17 +19,9 @@ import numpy as np
 
 from ..errors import CaseError, ConvergenceError
 from ..physics.catenary import catenary
+from ..physics.kinematics import rotation as rotation  # the one rotation, kept importable
 from .multiseg import solve_multisegment
 from .system import MooringSystem
-
-
-def rotation(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    """Body-to-earth rotation matrix R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    cr, sr, cp, sp, cy, sy = (np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch),
-                              np.cos(yaw), np.sin(yaw))
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
 
 
 @dataclass(frozen=True)
@@ -44,10 +36,42 @@ class Statics6Result:
 
 def mooring_load6(ms: MooringSystem, q, warm: dict | None = None) -> np.ndarray:
     """Force [N] (3) and moment [N m] (3) of all lines on the vessel about its reference
-    point, earth axes, at state ``q`` (m, rad). Multi-segment lines are solved by
-    :func:`moorsim.lines.multiseg.solve_multisegment`, the others by :func:`catenary`;
-    ``warm`` (line index -> connector positions), kept by the caller along a run, starts
-    each multi-segment solve from the last one (and is updated)."""
+    point, earth axes, at state ``q`` (m, rad). Compiled
+    (:func:`moorsim.lines.loads6_kernel.load6` on :func:`moorsim.lines.lines6.lines6`);
+    a line it cannot solve is handed to the reference :func:`_mooring_load6_reference`,
+    which names it. ``warm`` (line index -> connector positions (m, 2)), kept by the
+    caller along a run, starts each multi-segment solve from the last one (and is
+    updated)."""
+    from .lines6 import lines6
+    from .loads6_kernel import MULTI, load6
+
+    d = lines6(ms)
+    q6 = np.ascontiguousarray(np.asarray(q, float).reshape(-1))
+    if q6.size == 6:  # guess6(d) without the call's cost (typing d: some 15 us)
+        guess = np.zeros((d.kind.size, max(8, 1 + 2 * int(np.diff(d.con0).max(initial=0)))))
+        multi = np.flatnonzero(d.kind == MULTI)
+        if warm:
+            for i in multi:
+                nodes = warm.get(int(i))
+                size = 2 * int(d.con0[i + 1] - d.con0[i])
+                if nodes is not None and np.size(nodes) == size:
+                    guess[i, 0] = 1.0
+                    guess[i, 1:1 + size] = np.ravel(nodes)
+        out = np.empty(6)
+        if load6(q6, d, out, guess) >= 0:
+            if warm is not None:
+                for i in multi:
+                    size = 2 * int(d.con0[i + 1] - d.con0[i])
+                    warm[int(i)] = guess[i, 1:1 + size].reshape(-1, 2).copy()
+            return out
+    return _mooring_load6_reference(ms, q, warm)
+
+
+def _mooring_load6_reference(ms: MooringSystem, q, warm: dict | None = None) -> np.ndarray:
+    """:func:`mooring_load6` in Python: single-segment lines by the vectorised
+    :func:`catenary`, multi-segment lines by
+    :func:`moorsim.lines.multiseg.solve_multisegment` (warm-started from ``warm``, which
+    is updated); raises naming a line that cannot be solved."""
     a = ms.arrays()
     q = np.asarray(q, float)
     rot = rotation(*q[3:])
@@ -66,18 +90,17 @@ def mooring_load6(ms: MooringSystem, q, warm: dict | None = None) -> np.ndarray:
 
 def fairlead_tensions6(ms: MooringSystem, q) -> np.ndarray:
     """Fairlead tension [N] (n_lines, n) of every line at the n states ``q`` (6, n)
-    (m, rad; earth position and heading of the reference point): single-segment lines by
-    the compiled, warm-started :func:`moorsim.lines.loads6_kernel.tensions6`, from the
-    first state it cannot solve on (and for multi-segment lines or a turret) by the
-    vectorised reference :func:`_tensions_reference`."""
-    from .loads6_kernel import tensions6
+    (m, rad; earth position and heading of the reference point): compiled and
+    warm-started along the states (:func:`moorsim.lines.loads6_kernel.line_tensions6`,
+    every kind of line), from the first state it cannot solve on by the vectorised
+    reference :func:`_tensions_reference` (which names the line)."""
+    from .lines6 import lines6
+    from .loads6_kernel import line_tensions6
 
     q = np.ascontiguousarray(np.asarray(q, float).reshape(6, -1))
-    a = ms.arrays()
-    if a["multi"].any() or ms.turret is not None or not a["L"].size:
-        return _tensions_reference(ms, q)
-    out = np.empty((a["L"].size, q.shape[1]))
-    done = tensions6(q, a["fair"], a["anchor"], a["L"], a["ea"], a["w"], a["cb"], out)
+    d = lines6(ms)
+    out = np.empty((d.kind.size, q.shape[1]))
+    done = line_tensions6(q, d, out)
     if done < q.shape[1]:
         out[:, done:] = _tensions_reference(ms, q[:, done:])
     return out
@@ -102,10 +125,10 @@ def _tensions_reference(ms: MooringSystem, q: np.ndarray) -> np.ndarray:
         hf[:, single] = cat.HF.reshape(n, -1)
         vf[:, single] = cat.VF.reshape(n, -1)
     warm: dict = {}  # along the record: each solve from the previous state's
-    for k in range(n):
-        for i in np.flatnonzero(a["multi"]):
-            h, v = _fairlead_forces(ms, xf[k], pos[k, :, 2], warm)
-            hf[k, i], vf[k, i] = h[i], v[i]
+    multi = np.flatnonzero(a["multi"])
+    for k in range(n if multi.size else 0):
+        h, v = _fairlead_forces(ms, xf[k], pos[k, :, 2], warm)
+        hf[k, multi], vf[k, multi] = h[multi], v[multi]
     return np.hypot(hf, vf).T
 
 

@@ -74,7 +74,8 @@ def integrate(rhs: Callable[[float, np.ndarray], np.ndarray], t_span: tuple[floa
     steps by linear interpolation, and with ``memory`` (a
     :class:`moorsim.numerics.memory.Memory`, carried from call to call) passes the
     convolution force as ``rhs(t, y, mu)``. ``stepper(t0, y0, h, n)`` -> states (n, m):
-    a compiled sweep of the same scheme that replaces the Python one (without memory).
+    a compiled sweep of the same scheme that replaces the Python one (with ``memory``:
+    ``stepper(t0, y0, h, n, memory)``, which carries the history on).
     """
     check_method(method)
     if method in FIXED:
@@ -111,9 +112,9 @@ def _fixed(rhs, t_span, y0, t_eval, events, step, memory, method, stepper=None
     from .memory import abm4, rk4
 
     scheme = {"RK4": rk4, "ABM4": abm4}[method]
-    if stepper is not None and memory is None:
+    if stepper is not None:
         def scheme(f, t, y, h, n, mem):  # noqa: ARG001 - the compiled sweep
-            return stepper(t, y, h, n)
+            return stepper(t, y, h, n) if mem is None else stepper(t, y, h, n, mem)
     if step is None or not step > 0:
         raise CaseError(f"integrator {method}: a step > 0 s is needed (got {step!r})")
     t0, t1 = float(t_span[0]), float(t_span[1])

@@ -1,6 +1,6 @@
 """Loads of jetty and quay lines and of fenders on a vessel (SI units; pure functions,
 compiled with numba: the reference :meth:`moorsim.system.vessel.VesselSystem.forces`
-and the compiled sweep of :mod:`moorsim.system.vessel_kernel` call the same ones).
+and the compiled sweep of :mod:`moorsim.system.terms` call the same ones).
 
 Curves live in a *bank* (:func:`moorsim.model.shore.shore_arrays`): ``ckind`` (0
 polynomial, 1 table), ``cx``/``ct`` the table's elongation [m] and tension [N] (``cn``
@@ -18,18 +18,10 @@ import numba
 import numpy as np
 from scipy.optimize import brentq
 
+from .kinematics import rotation as rotation  # re-exported: the one rotation
+from .kinematics import rotation_into, turn_into
+
 SERIES_TOL = 1e-15  # relative width of the series solve's bracket on the elongation
-
-
-@numba.njit(cache=True)
-def rotation(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    """Body-to-earth rotation R = Rz(yaw) Ry(pitch) Rx(roll) (3, 3)."""
-    cr, sr = math.cos(roll), math.sin(roll)
-    cp, sp = math.cos(pitch), math.sin(pitch)
-    cy, sy = math.cos(yaw), math.sin(yaw)
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
 
 
 @numba.njit(cache=True, inline="always")  # inlined: a call passing five arrays cost
@@ -133,14 +125,6 @@ def series_split(e: float, wire: int, tail: int, ckind, cx, ct, cn, cc):
     return 0.5 * (tw + tt), mid
 
 
-@numba.njit(cache=True, inline="always")
-def turn_into(rot: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
-    """``out = rot @ p`` for a (3, 3) ``rot`` and (3,) ``p``, written out (numba's ``@``
-    calls BLAS and allocates: microseconds on a 3-vector)."""
-    for a in range(3):
-        out[a] = rot[a, 0] * p[0] + rot[a, 1] * p[1] + rot[a, 2] * p[2]
-
-
 @numba.njit(cache=True)
 def add_force_at(out: np.ndarray, arm: np.ndarray, f0: float, f1: float, f2: float) -> None:
     """Force (f0, f1, f2) at ``arm`` from the reference point, added to ``out`` (6,)."""
@@ -229,7 +213,8 @@ def shore_loads(y, current_speed, current_direction, chock, bollard, length, n_p
     earth into ``out`` (overwritten), tensions, fender forces and friction power."""
     for a in range(6):
         out[a] = 0.0
-    rot = rotation(y[3], y[4], y[5])
+    rot = np.empty((3, 3))
+    rotation_into(y[3], y[4], y[5], rot)
     jetty_loads(y, rot, chock, bollard, length, n_par, wire, tail, ckind, cx, ct, cn, cc,
                 out, tension)
     if fcurve.size:

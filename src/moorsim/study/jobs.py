@@ -45,16 +45,12 @@ def check(system, spec: AnalysisSpec, removed: str | None = None) -> None:
 
 def statics(loaded, system, spec, work: Path, progress: Progress, removed: str | None
             ) -> xr.Dataset:
-    """The mooring's static equilibrium under the steady load (cases with catenary lines
-    and no hull model in waves), else the System's equilibria."""
-    mooring = getattr(loaded.case, "mooring", None)
-    if loaded.kind in ("mooring", "turret") and mooring is not None:
-        from ..analysis.statics import statics as run
+    """The static equilibrium of the system (its condition applied): its lines' under
+    the steady load where it has a hull-less line statics (mooring and turret cases),
+    else its equilibria (:func:`moorsim.analysis.statics.static_equilibrium`)."""
+    from ..analysis.statics import static_equilibrium
 
-        if removed is not None:
-            mooring = mooring.without([removed])
-        return run(mooring, loaded.case.steady_load, system.name, loaded.case_hash)
-    return equilibria(loaded, system, spec, work, progress, removed)
+    return static_equilibrium(system, loaded.case_hash)
 
 
 def equilibria(loaded, system, spec, work, progress, removed) -> xr.Dataset:

@@ -199,6 +199,13 @@ class BaseSystem:
         with a hydrodynamic database)."""
         return False
 
+    def line_statics(self, p=None):
+        """The hull-less statics of the system's catenary lines: ``(mooring, load)``, the
+        :class:`~moorsim.model.lines.MooringSystem` and the steady load ``(Fx, Fy [N],
+        Mz [N m])`` (earth) they hold; None (default) where the system has no such
+        statics (its static equilibria are those of its own residual)."""
+        return None
+
     def forced(self) -> bool:
         """True when the system is driven by a time-varying load (waves): a simulation
         then reports statistics rather than a verdict on its long-run behaviour."""
@@ -227,10 +234,19 @@ class BaseSystem:
         """Refuse (CaseError) a simulation with integrator ``method`` (with a
         checkpoint: ``checkpoint``) that this system cannot run (default: any runs)."""
 
+    def memory_kernel(self, dt: float):
+        """A convolution's kernel K(t) sampled every ``dt`` [s]; None: the system has
+        no convolution memory."""
+        return None
+
+    def memory_step_limit(self):
+        """(The longest fixed step [s] of a convolution, why); None without one."""
+        return None
+
     def stepper(self, method: str):
         """A compiled fixed-step sweep ``step(t0, y0, h, n) -> states (n, m)`` of
-        :meth:`rhs` for ``method`` (one of ``FIXED``), or None (default: the Python
-        scheme calls :meth:`rhs`)."""
+        :meth:`rhs` for ``method`` (one of ``FIXED``; with a convolution memory it takes
+        it as a fifth argument), or None (default: the Python scheme calls :meth:`rhs`)."""
         return None
 
     def equilibrium_guesses(self, p=None) -> list[Guess]:

@@ -44,8 +44,7 @@ import numpy as np
 
 from ..errors import CaseError, SimulationError
 from ..lines.moordyn_input import MoorDynInput
-from ..numerics.memory import rk4
-from ..physics.shore import rotation
+from ..physics.kinematics import rotation
 
 LOG = logging.getLogger(__name__)
 #: MoorDyn's start tensions this far (relative to the largest) from the quasi-static
@@ -208,20 +207,11 @@ class MoorDynLines:
 def coupled_stepper(bare, lines: MoorDynLines):
     """The stepper ``step(t0, y0, h, n) -> states (n, m)`` of a vessel coupled to
     MoorDyn ``lines``: ``bare`` is the vessel without the lines MoorDyn carries (its
-    compiled sweep if it has one, else RK4 on its ``rhs``), the lines' load held over
-    each step (module docstring). A call must go on from where the last one ended:
-    MoorDyn's lines cannot go back in time."""
-    model = bare._compiled_model() if bare._compiled_covers() else None
-    base = model.steady.copy() if model is not None else None
-
-    def one(t: float, y: np.ndarray, h: float, load: np.ndarray) -> np.ndarray:
-        if model is not None:
-            from .vessel_kernel import compiled_rk4
-
-            model.steady[:] = base + load
-            return compiled_rk4(model, bare.rhs, t, y, h, 1)[0]
-        bare._held = bare._trim + load  # the trim is the mooring's: held with it
-        return rk4(bare.rhs, t, y, h, 1)[0]
+    compiled sweep: :meth:`moorsim.system.vessel.VesselSystem.stepper`), the lines' load
+    held over each step (module docstring) through the vessel's public
+    :meth:`~moorsim.system.vessel.VesselSystem.hold`. A call must go on from where the
+    last one ended: MoorDyn's lines cannot go back in time."""
+    sweep = bare.stepper("RK4")
 
     def step(t0: float, y0: np.ndarray, h: float, n: int) -> np.ndarray:
         y = np.asarray(y0, float)
@@ -235,9 +225,93 @@ def coupled_stepper(bare, lines: MoorDynLines):
         out = np.empty((n, y.size))
         with _quiet():
             for k in range(n):
-                y = one(t0 + k * h, y, h, lines.held())
+                bare.hold(lines.held())
+                y = sweep(t0 + k * h, y, h, 1)[0]
                 lines.advance(h, y)
                 out[k] = y
         return out
 
     return step
+
+
+def coupled_stepper_of(system, method: str):
+    """The RK4 stepper of ``system`` (a vessel) coupled to MoorDyn's lines, a fresh
+    MoorDyn model for each run (:func:`coupled_stepper`); the lines are kept on the
+    system (``system._dynamic``) for its outputs after the run."""
+    from ..lines.moordyn_input import moordyn_input
+
+    system.check_run(method, False)
+    case, pv = system.case, system.params()
+    db = case.body.database
+    spec = moordyn_input(case.mooring, case.shore, case.line_dynamics,
+                         water_depth(case), float(db.attrs.get("rho", 1025.0)),
+                         float(db.attrs.get("g", 9.80665)))
+    system._dynamic = MoorDynLines(spec, (float(pv["current_speed"]),
+                                          float(pv["current_direction"])),
+                                   lambda y: _static_tensions(system, spec, y))
+    return coupled_stepper(system.without_lines(), system._dynamic)
+
+
+def water_depth(case) -> float:
+    """The lines' water depth [m] of a vessel case (the database's where there are no
+    catenaries; 1000 m for deep water)."""
+    if case.mooring is not None:
+        return float(case.mooring.depth)
+    db = case.body.database
+    depth = float(db.coords["water_depth"]) if "water_depth" in db.coords else \
+        float(db.attrs.get("water_depth", np.inf))
+    return depth if np.isfinite(depth) else 1000.0
+
+
+def _static_tensions(system, spec, y: np.ndarray) -> np.ndarray:
+    """The quasi-static tension [N] of each of MoorDyn's coupled points at state ``y``
+    (its catenary's fairlead tension or its jetty line's tension)."""
+    out = system.outputs(np.asarray(y, float)[:, None])
+    ten = np.zeros(len(spec.points))
+    if spec.catenary_point:
+        ten[list(spec.catenary_point)] = out["fairlead_tension"].values[:, 0]
+    if spec.jetty_point:
+        ten[list(spec.jetty_point)] = out["jetty_tension"].values[:, 0]
+    return ten
+
+
+def coupling_attrs(md: MoorDynLines) -> dict:
+    """The result attributes of a run with MoorDyn's lines: the coupling, how far
+    MoorDyn's start was from the quasi-static lines (largest tension difference over the
+    largest tension) and what was linearised."""
+    return dict(line_dynamics="moordyn", moordyn_coupling="explicit, staggered, once "
+                "per RK4 step (first order; moorsim.system.moordyn_lines)",
+                moordyn_start_difference=md.start_difference,
+                moordyn_notes="; ".join(md.spec.notes))
+
+
+def dynamic_outputs(system, t: np.ndarray, y: np.ndarray) -> dict:
+    """With MoorDyn's lines, after a run: the dynamic tensions at the times ``t`` [s]
+    (``fairlead_tension``, ``jetty_tension`` and their utilisations, replacing the
+    quasi-static ones) and the quasi-static ones at the same states beside them
+    (``fairlead_tension_quasi_static``, ``jetty_tension_quasi_static``)."""
+    md = system._dynamic
+    if md is None or not md.times or system.case.line_dynamics is None:
+        return {}
+    ten = md.tensions_at(t)
+    static = system.outputs(y.T)
+    out = {}
+    for name, idx, util in (("fairlead_tension", md.spec.catenary_point,
+                             "line_utilisation"),
+                            ("jetty_tension", md.spec.jetty_point, "jetty_utilisation")):
+        if not idx:
+            continue
+        qs = static[name]
+        dyn = ten[list(idx)]
+        out[name] = qs._replace(values=dyn, long_name=qs.long_name + " (MoorDyn)")
+        out[f"{name}_quasi_static"] = qs._replace(
+            long_name=qs.long_name + " (quasi-static, at the same states)")
+        mbl = (system.case.mooring.arrays()["mbl"] if name == "fairlead_tension"
+               else system.case.shore.arrays()["mbl"])
+        out[util] = static[util]._replace(values=dyn / mbl[:, None])
+    if "fairlead_tension" in out:
+        dyn = out["fairlead_tension"].values
+        out["tension"] = static["tension"]._replace(values=dyn.max(axis=0))
+        out["utilisation"] = static["utilisation"]._replace(
+            values=out["line_utilisation"].values.max(axis=0))
+    return out

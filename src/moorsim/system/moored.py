@@ -90,6 +90,13 @@ class MooredSystem(BaseSystem):
         """The lines' loads (:class:`moorsim.lines.system.LineLoads`) at state ``y``."""
         return self._lines(np.asarray(y, float), self.params(p))
 
+    def line_statics(self, p=None):
+        """The lines' own statics, without the hull: ``(mooring, steady load (Fx, Fy [N],
+        Mz [N m], earth))`` (:func:`moorsim.analysis.statics.static_equilibrium`; a case
+        without a hull block has these statics and no dynamics)."""
+        pv = self.params(p)
+        return self.case.mooring, (pv["steady_fx"], pv["steady_fy"], pv["steady_mz"])
+
     def _require_hull(self) -> None:
         if self.case.hull is None:
             raise CaseError(f"case {self.case.name!r}: dynamics (stability, simulate, "
