@@ -33,7 +33,7 @@ from ..numerics.jacobian import central_jacobian
 from .base import BaseSystem, Guess, Output
 from .failure import broken_copy, failure_events
 from .terms.assembly import Terms
-from .terms.build import mooring_terms, vessel_terms
+from .terms.build import vessel_terms
 from .terms.moorings import CatenaryLines, LineDrag, ShoreLines, SteadyLoad
 from .terms.radiation import ConvolutionRadiation, StateSpaceRadiation, over_ground
 from .terms.waves import DriftDamping, WaveDrift, WaveExcitation
@@ -348,12 +348,10 @@ class VesselSystem(BaseSystem):
         case = dataclasses.replace(self.case, mooring=None, shore=fenders,
                                    line_dynamics=None)
         terms = self.terms
-        for kind in (CatenaryLines, LineDrag, ShoreLines):  # MoorDyn's lines drag too
+        for kind in (CatenaryLines, LineDrag):  # MoorDyn's lines drag too
             terms = terms.replaced(kind, None)
-        for term in mooring_terms(case):
-            if isinstance(term, ShoreLines):
-                terms = terms.replaced(ShoreLines, term)
-        terms = terms.replaced(SteadyLoad, SteadyLoad(self.trim))
+        terms = terms.replaced(ShoreLines, None if fenders is None else ShoreLines(fenders))
+        terms = terms.replaced(SteadyLoad, SteadyLoad(self.trim))  # its own held load
         new = self._with_terms(terms)
         new.case = case
         return new

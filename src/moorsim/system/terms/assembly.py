@@ -20,6 +20,7 @@ and the inertia of the free DOFs are :func:`finish`'s, after the loads.
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Sequence
 from typing import NamedTuple
@@ -114,9 +115,8 @@ class Terms:
             at = next((i for i, t in enumerate(self.terms) if isinstance(t, kind)),
                       len(out))
             out.insert(at, term)
-        new = object.__new__(Terms)
-        new.terms, new.free, new.fixed, new.minv = tuple(out), self.free, self.fixed, \
-            self.minv
+        new = copy.copy(self)
+        new.terms = tuple(out)
         return new
 
     # -- the Python reference -----------------------------------------------------------
@@ -177,9 +177,8 @@ class Terms:
     def data_of(self, kind: type, pv):
         """The compiled data of the term of class ``kind`` (its empty data when the
         case has none)."""
-        from . import KINDS
-
-        return self.model(pv)[1 + KINDS.index(kind)]
+        term = self.find(kind)
+        return kind.empty() if term is None else term.data(pv)
 
     def stepper(self, pv, reference):
         """A compiled RK4 sweep ``step(t0, y0, h, n, memory=None) -> states (n, m)``;
@@ -206,7 +205,6 @@ class Terms:
                 term.after_sweep(model[k], memory)
             return _finish_sweep(out, done, y0, t0, h, reference, memory)
 
-        step.model = model  # the data, for a coupling that holds a load (MoorDyn)
         return step
 
 
